@@ -11,7 +11,8 @@
 // k_track makes the approach to a target exponential instead of bang-bang (no limit cycle
 // around a noisy target). If a step would carry the value across the target, the value lands
 // on the target and the acceleration is zeroed there (the one place the jerk limit yields:
-// otherwise a jerk-limited value always overshoots).
+// otherwise a jerk-limited value always overshoots), and so does one that stalls within
+// kStuckNear of it.
 // A target of exactly zero is reached exactly (the standstill test counts on
 // it: no residual creep from rounding).
 #pragma once
@@ -34,6 +35,10 @@ template <class T>
 class CommandShaper {
 public:
     static constexpr double kArrive = 1e-4;  // m/s or rad/s
+    // m/s or rad/s: a step that rounds to nothing this close to the target is arrival. Beyond
+    // it k_track (>= 1/s) times the gap is an acceleration whose step is a whole Q16 LSB
+    // within a tick or two of jerk.
+    static constexpr double kStuckNear = 1e-3;
 
     void reset() { *this = CommandShaper<T>{}; }
     T value() const { return value_; }
@@ -57,11 +62,16 @@ public:
         if (wanted != raw || next_accel != wanted) limited = true;
         accel_ = next_accel;
         const T next = value_ + accel_ * dt;
-        // No progress (Q16 rounds a tiny step to nothing) counts as arrived, so a value never
-        // sticks a few LSB short of its target.
-        // Within kArrive of the target is arrived too (float would approach it forever).
+        // Within kArrive of the target is arrived (float would approach it forever). So is no
+        // progress (Q16 rounds a tiny step to nothing) near the target, so a value never sticks
+        // a few LSB short of it. Only near it: where a reversal has just brought the jerk-
+        // limited acceleration through zero the step rounds to nothing too, and taking that
+        // for arrival jumped the turn rate 0.19 rad/s in one tick (the overflow property test:
+        // a wheel voltage of the opposite sign to the double build's).
+        const T near = num<T>(kStuckNear);
         const bool crosses = (gap > zero<T>() && next >= goal) || (gap < zero<T>() && next <= goal) ||
-                             next == value_ || abs_of(goal - next) <= num<T>(kArrive);
+                             (next == value_ && abs_of(gap) <= near) ||
+                             abs_of(goal - next) <= num<T>(kArrive);
         if (crosses) {
             value_ = goal;
             accel_ = zero<T>();

@@ -18,9 +18,10 @@
 //   4. Stationary leader: the feed-forward fades in between ff_speed_min and ff_speed_full of
 //      estimated leader speed, with hysteresis (the leader counts as standing once its speed
 //      stayed below ff_speed_min for still_time). A standing leader with both errors inside
-//      the dead-zones parks the follower: both targets are exactly 0 and the turn-rate
-//      integral bleeds, until an error leaves 1.5 times its dead-zone or the leader moves. So the
-//      follower neither creeps on estimate noise nor hunts at the dead-zone's edge. (1.5, not
+//      half the dead-zones parks the follower, once the chassis has stopped turning: both
+//      targets are exactly 0 and the turn-rate integral bleeds, until an error leaves 1.5
+//      times its dead-zone (the range 1.75 times) or the leader moves. The feedback itself has no
+//      dead-zone. So the follower neither creeps on estimate noise nor hunts. (1.5, not
 //      more: 1.5 x 0.02 m is 1.7 deg at 1 m, inside the 2 deg settle band. At 2.5 a robot that
 //      still yawed after parking - MuJoCo's, ramp crests - stayed parked at 2.2 deg, unsettled;
 //      the standing leader's estimate moves ~2 mm, far from waking it.)
@@ -35,7 +36,8 @@
 //      itself shrinks, so the turn goes first (corner seed 4: 6.65 -> 5.2 deg).
 //   6. Turn-rate servo: skid makes the chassis turn at only a fraction of the kinematic rate
 //      (0.65 on the robot, 0.2 in LMS; more with wider wheel separation). The wheel command is
-//        omega_cmd = omega_d (1 + k_skid s) + turn_kp (omega_d - gyro) + turn_ki Int(.)
+//        omega_cmd = omega_d (1 + k_skid s) + turn_kp e + turn_ki Int(e),
+//        e = dead_zone(omega_d - gyro, turn_servo_band)
 //      the first term the expected skid at separation s, the PI on the gyro the rest.
 //      The turn override (ramp) holds omega_d = omega_cmd = 0 with the integral frozen.
 #pragma once
@@ -69,7 +71,7 @@ struct EnhancedFollowerParams {
     T turn_kp = num<T>(1.0);           // 1
     T turn_ki = num<T>(6.0);           // 1/s
     T turn_cmd_max = num<T>(1.0);      // rad/s, the servo's output limit
-    T turn_servo_full = num<T>(0.05);  // rad/s: the servo fades in over |omega_d| in [0, this]
+    T turn_servo_band = num<T>(0.01);  // rad/s: rate errors inside this band are not servoed
     T integral_bleed_tau = num<T>(0.5);  // s, parked: the turn integral decays with this
     T max_speed = num<T>(kPhysicalEnvelope.max_speed_mps);           // m/s
     T max_turn_rate = num<T>(kPhysicalEnvelope.max_turn_rate_radps);  // rad/s
@@ -122,6 +124,9 @@ public:
 private:
     bool classify_leader(const EnhancedFollowerParams<T>& p, T speed, T dt);
     static constexpr int kFeedForwardFrames = 4;
+    // rad/s (0.4 deg/s): below it the chassis counts as not turning; the gyro's noise and
+    // bias (3 and 2 mrad/s sigma) sit inside it.
+    static constexpr double kRestTurnRate = 0.007;
 
     LeaderEstimator<T> estimator_{};
     CommandShaper<T> speed_{};
@@ -184,10 +189,21 @@ EnhancedFollowerOutput<T> EnhancedFollower<T>::step(const EnhancedFollowerParams
         if (out.leader_moving) {
             parked_ = false;
         } else if (parked_) {
-            const T wake = num<T>(1.5);
-            parked_ = ax <= wake * dz_x && ay <= wake * dz_y;
+            // Across 1.5 (see 4. above); along 1.75: the range is the noisier measurement (1 %
+            // + 1 cm against 0.5 deg). Not 2: on the ramp's crest a parked robot rolls back at
+            // 2.6 cm/s, and waking at 4 cm it overshot the 5 cm settle band.
+            parked_ = ax <= num<T>(1.75) * dz_x && ay <= num<T>(1.5) * dz_y;
         } else {
-            parked_ = ax <= dz_x && ay <= dz_y;
+            // In at half the dead-zones, out at 1.5 times: a full dead-zone (2 cm) of margin
+            // for the standing leader's estimate (sigma ~3 mm) before it wakes the follower.
+            // (Parking at the dead-zone's edge, where a dead-zoned feedback leaves the robot,
+            // left 1 cm: quarter_circle/lms seed 2 woke 8 s after parking.)
+            // And only once the chassis has stopped turning: a skid-steered chassis coasts on
+            // after its command is 0 (perpendicular seed 2 parked at 0.8 deg/s and yawed on by
+            // 0.75 deg, most of the way to waking).
+            const T half = num<T>(0.5);
+            parked_ = ax <= half * dz_x && ay <= half * dz_y &&
+                      abs_of(in.gyro_z) <= num<T>(kRestTurnRate);
         }
         if (ax <= dz_x && ay <= dz_y) out.limit_flags |= kLimitDeadZone;
 
@@ -195,10 +211,11 @@ EnhancedFollowerOutput<T> EnhancedFollower<T>::step(const EnhancedFollowerParams
             const T lever = max_of(s.x, abs_of(p.lever_min));
             const T omega_ff = ff_gain * s.vy / lever;
             const T v_ff = ff_gain * s.vx + omega_ff * y_d;
-            // The dead-zones are for a standing leader (parking); behind a moving one they
-            // would only let the follower drift by their width.
-            const T ex = out.leader_moving ? out.e_x : dead_zone(out.e_x, dz_x);
-            const T ey = out.leader_moving ? out.e_y : dead_zone(out.e_y, dz_y);
+            // No dead-zone in the feedback: behind a moving leader it would only let the
+            // follower drift by its width, behind a standing one it would leave the follower at
+            // its edge; the park hysteresis above is what keeps it from hunting.
+            const T ex = out.e_x;
+            const T ey = out.e_y;
             const T ex_abs = abs_of(ex);
             const T profile = sqrt(num<T>(2.0) * abs_of(p.brake_decel) * ex_abs);
             const T v_fb = sign_of(ex) * min_of(clamp_term(p.kp_x * ex_abs), profile);
@@ -260,16 +277,18 @@ EnhancedFollowerOutput<T> EnhancedFollower<T>::step(const EnhancedFollowerParams
         turn_integral_.add(bled, num<T>(1.0));
         out.omega_cmd = expected;  // 0 once the shaper has brought omega_d to 0
     } else {
-        // Faded in with |omega_d|: asked to go straight, the servo would steer by the gyro's
-        // bias (0.1 deg/s is 1.4 deg of heading in 12 s); the position loop does that better.
-        const T full = abs_of(p.turn_servo_full);
-        const T weight = full > zero<T>() ? min_of(abs_of(out.omega_d) / full, num<T>(1.0))
-                                          : num<T>(1.0);
-        const T error = out.omega_d - in.gyro_z;
+        // On the rate error outside a band, at any omega_d: the band keeps the gyro's bias
+        // (sigma 0.1 deg/s, 1.4 deg of heading in 12 s) from steering a robot asked to go
+        // straight; the position loop does that better. (A fade of the servo with |omega_d|
+        // did the same but multiplied the servo's output by |omega_d| / 0.05 rad/s: where the
+        // gyro disagreed by 1 rad/s the command moved 20 times as fast as omega_d, and a 1 mm
+        // difference in e_y turned a wheel's voltage round. Here d omega_cmd / d omega_d is
+        // at most 1 + k_skid s + turn_kp.)
+        const T error = dead_zone(out.omega_d - in.gyro_z, abs_of(p.turn_servo_band));
         const T limit = abs_of(p.turn_cmd_max);
-        turn_integral_.add(clamp_term(weight * p.turn_ki * error), in.dt);
+        turn_integral_.add(clamp_term(p.turn_ki * error), in.dt);
         turn_integral_.clamp_to(limit);
-        const T raw = expected + weight * (clamp_term(p.turn_kp * error) + turn_integral_.value());
+        const T raw = expected + clamp_term(p.turn_kp * error) + turn_integral_.value();
         const ClampedValue<T> c = clamp_with_side(raw, limit);
         if (c.saturation != 0) {
             turn_integral_.unwind_by(c.value - raw);

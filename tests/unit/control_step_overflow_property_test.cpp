@@ -11,6 +11,7 @@
 //             FOLLOW requested; the IMU mostly near g (so the step drives), sometimes anywhere.
 //   extreme   (1 in 4): every Q16 field drawn from the rails: 0, +-1 LSB, +-max (+-32768),
 //             +-(max - 1 LSB), a random raw word; ages and the command age any uint32.
+// Seeds: fixed (MHT_PROPERTY_SEED overrides the base, to draw other vectors by hand).
 // Sequence: three ticks with the same sensor values (the first carries the mode request,
 // each carries a new leader frame), so the PID's integral, the law's derivative and the
 // attitude filter all have state; fresh steps per vector keep Q16 and double comparable.
@@ -22,11 +23,15 @@
 //   2. no sign flip where the reference is in range: for an in-range vector, in a tick where
 //      both builds are in the same active mode, every voltage whose reference has
 //      |V_ref| >= kSignMargin must have the same sign in Q16 (not 0, not opposite).
-//      Asserted for the paper's controller. For the enhanced follower (owned elsewhere) the
-//      flips are counted and printed, not asserted: this test found one in 10^6 vectors
-//      (shard 1, vector 246880, tick 2, RR_wheel: Q16 +0.003 V vs double -1.46 V; the
-//      follower's omega_cmd is -0.267 rad/s in Q16 vs -0.467 in double for a leader at
-//      10 m, bearing -141 deg, r_d 4.4 m), reported to its owner.
+//      Asserted for both controllers. (For the enhanced follower this test once found one
+//      flip in 10^6 vectors: shard 1, vector 246880, tick 2, RR_wheel, Q16 +0.003 V vs double
+//      -1.46 V. Its turn servo was faded in with |omega_d| / 0.05 rad/s, which made omega_cmd
+//      20 times as sensitive to omega_d as the servo's gain where the gyro disagreed by
+//      1 rad/s, so a 1 mm Q16 difference in e_y moved omega_cmd from -0.467 to -0.267 rad/s.
+//      The servo now works on a dead-zoned rate error instead; see enhanced_follower.hpp.
+//      Drawing other vectors (MHT_PROPERTY_SEED=0x5EED7000) then found a Q16 command shaper
+//      that took a reversal's rounded-to-nothing step for arrival: command_shaper.hpp.)
+//      Not compared: an in-range vector with a knee folded onto its hip (knee_folded below).
 //      kSignMargin = 0.5 V: the reference's own output resolution under Q16 input
 //      quantisation (1 mrad/s of rate error x K_P = 10 V/(rad/s) is 0.01 V; the posture
 //      law's Q16 trigonometry adds up to ~1e-3 rad/s) is two orders below it.
@@ -36,6 +41,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 
 #include "firmware/app/control_step.hpp"
@@ -152,6 +158,28 @@ StepInputs<Q16> extreme(Gen& g) {
     return in;
 }
 
+// The vectors are the same in every run; MHT_PROPERTY_SEED=N draws another 10^6.
+uint64_t seed_base() {
+    const char* env = std::getenv("MHT_PROPERTY_SEED");
+    return env != nullptr ? std::strtoull(env, nullptr, 0) : 0x5EED0000u;
+}
+
+// A knee within kFoldedKnee of fully folded puts the wheel on the hip: posture_leg_inverse.hpp
+// gives that leg no motion once its hip-to-wheel distance is <= 1e-3 (solve units), and the
+// two builds cross that threshold at knee angles 1e-4 rad apart (seed 0x777777 shard 2 vector
+// 200154: knee 3.141342 rad, Q16 0 V against double -0.51 V). No rounding can agree with a
+// reference at its own decision threshold, so such a vector is not sign-compared; it is still
+// held to the limits. (The knee's mechanical range ends far before: kDefaultKneeMaxRad.)
+constexpr double kFoldedKnee = 1e-3;  // rad
+
+bool knee_folded(const StepInputs<Q16>& in) {
+    for (int leg = 0; leg < kLegCount; ++leg) {
+        const double q = in.joints.value.angle[joint_index(leg_of(leg), JointKind::Knee)].to_double();
+        if (M_PI - std::abs(q) < kFoldedKnee) return true;
+    }
+    return false;
+}
+
 bool known_fault(FaultCode f) {
     if (f == 0) return true;
     const uint16_t family = f & 0xFF00u, index = f & 0x00FFu;
@@ -161,8 +189,9 @@ bool known_fault(FaultCode f) {
 }
 
 struct Tally {
-    long ticks = 0, compared = 0, active_pairs = 0;
+    long ticks = 0, compared = 0, enhanced_compared = 0, active_pairs = 0;
     long limit_failures = 0, flips = 0, enhanced_flips = 0;
+    long folded = 0;  // in-range vectors not sign-compared (knee_folded)
     double worst_flip_ref = 0;  // |V_ref| of the worst flip (for the failure message)
 };
 
@@ -185,7 +214,7 @@ void run_shard(int shard) {
     const ControlStep<double> proto_d(default_params<double>());
     const Params<double> pd = default_params<double>();
     const double v_max = pd.pid.max_voltage;
-    Gen g(0x5EED0000u + static_cast<uint64_t>(shard));
+    Gen g(seed_base() + static_cast<uint64_t>(shard));
     Tally t;
     const auto start = std::chrono::steady_clock::now();
     // Static: two steps and their I/O are a few KiB each, copied fresh per vector.
@@ -194,6 +223,8 @@ void run_shard(int shard) {
     for (int n = 0; n < kVectorsPerShard; ++n) {
         const bool ranged = (n % 4) != 3;
         StepInputs<Q16> iq = ranged ? in_range(g, pd) : extreme(g);
+        const bool compare = ranged && !knee_folded(iq);
+        if (ranged && !compare) ++t.folded;
         sq = proto_q;
         sd = proto_d;
         StepOutputs<Q16> oq;
@@ -212,16 +243,16 @@ void run_shard(int shard) {
                                   << oq.status.fault << ")";
                 }
             }
-            if (ranged && is_active(oq.status.mode) && oq.status.mode == od.status.mode) {
+            if (compare && is_active(oq.status.mode) && oq.status.mode == od.status.mode) {
                 ++t.active_pairs;
                 for (int j = 0; j < kJointCount; ++j) {
                     const double r = od.voltage[j], q = oq.voltage[j].to_double();
                     if (std::abs(r) < kSignMargin) continue;
                     ++t.compared;
-                    if (q * r <= 0.0 && iq.command.controller == ControllerKind::Enhanced) {
-                        ++t.enhanced_flips;
-                    } else if (q * r <= 0.0) {
+                    if (iq.command.controller == ControllerKind::Enhanced) ++t.enhanced_compared;
+                    if (q * r <= 0.0) {
                         ++t.flips;
+                        if (iq.command.controller == ControllerKind::Enhanced) ++t.enhanced_flips;
                         if (std::abs(r) > t.worst_flip_ref) t.worst_flip_ref = std::abs(r);
                         if (t.flips <= 5) {
                             ADD_FAILURE() << "shard " << shard << " vector " << n << " tick " << k
@@ -238,15 +269,18 @@ void run_shard(int shard) {
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("shard %d: %d vectors, %ld ticks, %ld active Q16/double tick pairs, %ld voltages "
-                "sign-compared (|V_ref| >= %.1f V), %ld limit failures, %ld sign flips "
-                "(worst |V_ref| %.3f V), enhanced follower flips %ld (not asserted), %.1f s\n",
+                "sign-compared (|V_ref| >= %.1f V; %ld with the enhanced follower), %ld limit "
+                "failures, %ld sign flips (worst |V_ref| %.3f V; %ld with the enhanced "
+                "follower), %ld in-range vectors with a folded knee not compared, %.1f s\n",
                 shard, kVectorsPerShard, t.ticks, t.active_pairs, t.compared, kSignMargin,
-                t.limit_failures, t.flips, t.worst_flip_ref, t.enhanced_flips, s);
+                t.enhanced_compared, t.limit_failures, t.flips, t.worst_flip_ref,
+                t.enhanced_flips, t.folded, s);
     EXPECT_EQ(t.limit_failures, 0);
     EXPECT_EQ(t.flips, 0);
     // The property must have been exercised, not vacuously true.
     EXPECT_GT(t.active_pairs, kVectorsPerShard / 2);
     EXPECT_GT(t.compared, kVectorsPerShard);
+    EXPECT_GT(t.enhanced_compared, kVectorsPerShard / 4);
 }
 
 }  // namespace
