@@ -43,8 +43,9 @@
 // `reacquire_frames` rejected frames in a row that agree with each other (each within `gate`
 // of the one before) the leader really is elsewhere (a re-acquired track, a jump after a
 // dropout): the estimator restarts at the measurement. A track also starts only on two
-// frames in a row that agree, so a wild first frame (5 % of starts at outliers=0.05) is not
-// followed for the reacquire_frames it would take to notice. So a wild value moves nothing,
+// frames that agree (of the last three), so a wild first frame (5 % of starts at
+// outliers=0.05) is not followed for the reacquire_frames it would take to notice, and a wild
+// second frame costs one frame, not two. So a wild value moves nothing,
 // and a true jump costs a few frames. The velocity is clamped to +-max_speed
 // per axis, which bounds what a bad frame that passes the gate can do to the feed-forward.
 // Q16: positions stay within +-kMaxLeaderRange, velocities within +-max_speed, every product
@@ -115,10 +116,16 @@ public:
         const T zy = range * sin(bearing);
         const T gate = abs_of(p.gate);
         if (!initialized_) {
-            const bool agrees = candidate_ && within(zx - cx_, zy - cy_, gate);
+            // Either of the last two frames will do: one wild frame between two good ones
+            // then delays the start by one frame, not two (quarter_circle seed 3 with
+            // outliers=0.05 had its second frame wild).
+            const bool agrees = (candidates_ >= 1 && within(zx - cx_, zy - cy_, gate)) ||
+                                (candidates_ >= 2 && within(zx - px_, zy - py_, gate));
+            px_ = cx_;
+            py_ = cy_;
             cx_ = zx;
             cy_ = zy;
-            candidate_ = true;
+            if (candidates_ < 2) ++candidates_;
             if (!agrees) return LeaderFix::Candidate;
             start_at(zx, zy, ego, age);
             return LeaderFix::Initialized;
@@ -237,7 +244,8 @@ private:
     static constexpr int kManoeuvreFrame = 4;  // the next frame uses k = 5's gains
     T mean_ix_{}, mean_iy_{};  // running mean innovation
     T cx_{}, cy_{};            // m, the last unused frame (a candidate start or a rejection)
-    bool candidate_ = false;
+    T px_{}, py_{};            // m, the candidate start before it
+    uint8_t candidates_ = 0;   // candidate starts seen (up to 2)
     bool initialized_ = false;
     uint8_t rejected_ = 0;
     int frames_ = 0;  // accepted frames since (re)initialisation, up to kWarmupFrames
