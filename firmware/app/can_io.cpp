@@ -28,6 +28,11 @@ uint16_t clamp_10(uint32_t v) { return v > 1023u ? uint16_t{1023} : static_cast<
 constexpr uint32_t kBusOffCountMax = 15;
 }  // namespace
 
+// One tick's worst case fits, so the voltage frames (last) are never cut off: read-backs, the
+// ParamSaveResult, four status frames, three telemetry frames, a voltage frame per leg.
+static_assert(CanIo::kMaxPendingReadbacks + 1 + 4 + 3 + kLegCount <= CanIo::kMaxTxFrames,
+              "make_frames() capacity");
+
 CanIo::CanIo() : rx_(kFirmwareNode), watchdog_(kWatchdogAgeLimitUs) {
     // Until the operator says otherwise: r_d = 1 m straight ahead, and the step's default
     // posture (attach_step). No Params<Q16> built here: its defaults come from doubles, and
@@ -199,6 +204,12 @@ void CanIo::on_accepted(const can::RxResult& r, uint32_t now_us) {
             on_param(false, m.param_id, Q16{});
             break;
         }
+        case Kind::ParamSave: {
+            can::ParamSaveMsg m;
+            r.read(m);
+            on_param_save(m.query);
+            break;
+        }
         default:  // heartbeat (fed the watchdog above) and frames the firmware only sends
             break;
     }
@@ -225,9 +236,81 @@ void CanIo::on_param(bool write, uint8_t id, Q16 value) {
         // Out of the field's range or inconsistent with the others: the old set stays.
         if (value < field.min || value > field.max || !step_->set_params(*candidate).ok()) {
             rb.status = static_cast<uint8_t>(can::ParamStatus::OutOfRange);
+        } else {
+            params_unsaved_ = true;
         }
     }
     rb.value = field.get(step_->params());  // the value in force, whatever happened
+}
+
+storage::ParamLoadReport CanIo::boot_param_store(const storage::FlashDevice& flash,
+                                                 const storage::ParamStoreLayout& layout) {
+    param_flash_ = flash;
+    param_layout_ = layout;
+    param_store_attached_ = true;
+    save_result_pending_ = true;  // the boot report, in the first tick's frames
+    save_outcome_ = can::ParamSaveOutcome::Report;
+    Params<Q16>* loaded = new (&scratch_.params) Params<Q16>(default_params<Q16>());
+    const storage::ParamLoadReport report = storage::load_params(flash, layout, *loaded);
+    if (report.outcome == storage::ParamLoadOutcome::Defaults) {
+        // A committed record (marker written) that failed its CRC or validation, or a read
+        // error, is corruption; blank, torn (never committed) or foreign sectors are a board
+        // that never completed a save.
+        bool corrupt = false;
+        for (const storage::BankState& b : report.banks) {
+            corrupt = corrupt || b.record == storage::RecordStatus::BadCrc ||
+                      b.record == storage::RecordStatus::ReadError ||
+                      (b.record == storage::RecordStatus::Valid && !b.params.ok());
+        }
+        // Reported (ParamSaveResult.store = Corrupt), not latched as FAULT: the defaults are
+        // a validated, drivable set, and a FAULT would only stop a robot that is safe to run
+        // until the operator re-saves.
+        param_state_ = corrupt ? can::ParamStoreState::Corrupt : can::ParamStoreState::Blank;
+        param_sequence_ = 0;
+    } else {
+        param_state_ = report.outcome == storage::ParamLoadOutcome::Older ? can::ParamStoreState::Older
+                                                                         : can::ParamStoreState::Stored;
+        param_sequence_ = report.sequence;
+    }
+    // `loaded` is the defaults or a set load_params has validated, so this cannot refuse.
+    if (step_ != nullptr) step_->set_params(*loaded);
+    params_unsaved_ = false;
+    if (step_ != nullptr) command_.posture = step_->params().posture_default;
+    return report;
+}
+
+void CanIo::on_param_save(bool query) {
+    save_result_pending_ = true;
+    if (query) {
+        save_outcome_ = can::ParamSaveOutcome::Report;
+        return;
+    }
+    if (!param_store_attached_ || step_ == nullptr) {
+        save_outcome_ = can::ParamSaveOutcome::NoStore;
+        return;
+    }
+    const Mode mode = step_->mode();
+    if (mode == Mode::Posture || mode == Mode::Follow || mode == Mode::LeaderLost) {
+        // A sector erase stalls flash for up to ~115 ms: ten missed control periods.
+        save_outcome_ = can::ParamSaveOutcome::RefusedActive;
+        return;
+    }
+    if (param_state_ == can::ParamStoreState::Stored && !params_unsaved_) {
+        // Flash already holds the set in force: a repeated request (mht_ctl sends every event
+        // frame twice) costs no erase cycle.
+        save_outcome_ = can::ParamSaveOutcome::Saved;
+        return;
+    }
+    const storage::ParamSaveReport r = storage::save_params(param_flash_, param_layout_, step_->params());
+    if (!r.ok()) {
+        save_outcome_ = can::ParamSaveOutcome::FlashError;
+        return;
+    }
+    ++param_saves_written_;
+    param_state_ = can::ParamStoreState::Stored;
+    param_sequence_ = r.sequence;
+    params_unsaved_ = false;
+    save_outcome_ = can::ParamSaveOutcome::Saved;
 }
 
 void CanIo::set_bus_off(bool off, uint32_t now_us) {
@@ -282,6 +365,15 @@ int CanIo::make_frames(const StepOutputs<Q16>& out, uint32_t loop_time_us, can::
         tx_.encode(m, frames[n++]);
     }
     readback_count_ = 0;
+    if (save_result_pending_ && room()) {
+        can::ParamSaveResultMsg m;
+        m.outcome = save_outcome_;
+        m.store = param_state_;
+        m.unsaved = params_unsaved_;
+        m.sequence = param_sequence_ > kCounterFieldMax ? kCounterFieldMax : param_sequence_;
+        tx_.encode(m, frames[n++]);
+        save_result_pending_ = false;
+    }
 
     const bool status_due = report_every_tick_ || tick_ % kStatusPeriodTicks == 0;
     const bool telemetry_due = report_every_tick_ || tick_ % kTelemetryPeriodTicks == 0;

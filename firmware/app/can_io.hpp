@@ -18,7 +18,7 @@
 // setpoints are held; command_age_us is the command watchdog's age (fed only by accepted
 // setpoint and heartbeat frames). Rejected frames change nothing (CanReceiver).
 //
-// Outputs, per tick: pending parameter read-backs, then status and rx errors every
+// Outputs, per tick: pending parameter read-backs and ParamSaveResult, then status and rx errors every
 // status period (100 ms), telemetry every telemetry period (20 ms), then the four voltage
 // frames, FL..RR, so a lockstep plant can take JointVoltageCmd_RR as "this tick is complete".
 #pragma once
@@ -34,6 +34,7 @@
 #include "firmware/math/q16.hpp"
 #include "firmware/security/command_auth.hpp"
 #include "firmware/security/key_provisioning.hpp"
+#include "firmware/storage/param_store.hpp"
 
 namespace mht {
 
@@ -90,7 +91,7 @@ public:
 
     // Authenticated commands (firmware/security/README.md). Every frame goes through the
     // command gate before the decoder: ModeRequest, OperatorHeartbeat, the setpoints and
-    // ParamWrite are held until their AuthTag verifies (this boot's epoch, the key, a counter
+    // ParamWrite, ParamSave are held until their AuthTag verifies (this boot's epoch, the key, a counter
     // above the last accepted) and are never decoded, acted on or allowed to feed the
     // watchdog otherwise; each refusal is counted and reported in FirmwareAuthErrors. ESTOP
     // passes without a tag. Until set_auth_key() (never provisioned, or the boot epoch could
@@ -109,11 +110,25 @@ public:
     // The FirmwareAuthSession frame (also sent at boot by host HALs, after the boot status).
     void make_auth_session(can::CanFrame& frame);
 
+    // Parameters that survive power loss (firmware/storage/param_store.hpp), on a board with
+    // flash: loads the set in force from the two banks into the attached step (call after
+    // attach_step(), before the first tick) and keeps the store for ParamSave frames. The first
+    // make_frames() then reports the outcome in a ParamSaveResult (outcome Report). Without it,
+    // ParamSave is answered NoStore.
+    storage::ParamLoadReport boot_param_store(const storage::FlashDevice& flash,
+                                              const storage::ParamStoreLayout& layout);
+    can::ParamStoreState param_store_state() const { return param_state_; }
+    uint32_t param_store_sequence() const { return param_sequence_; }
+    bool params_unsaved() const { return params_unsaved_; }
+    // Flash writes ParamSave has made (not counting the answers that needed none).
+    uint32_t param_saves_written() const { return param_saves_written_; }
+
 private:
     void on_accepted(const can::RxResult& r, uint32_t now_us);
     can::RxStatus decode(const can::CanFrame& frame, uint32_t now_us);
     void on_key_provision(const can::CanFrame& frame);
     void on_param(bool write, uint8_t id, Q16 value);
+    void on_param_save(bool query);
     static uint32_t age(uint32_t now_us, uint32_t then_us) { return now_us - then_us; }
 
     can::CanReceiver rx_;
@@ -167,6 +182,17 @@ private:
         Params<Q16> params;
     };
     ParamScratch scratch_;
+
+    // The parameter store (boot_param_store) and the ParamSaveResult waiting to be sent.
+    storage::FlashDevice param_flash_{};
+    storage::ParamStoreLayout param_layout_{};
+    bool param_store_attached_ = false;
+    can::ParamStoreState param_state_ = can::ParamStoreState::NoStore;
+    uint32_t param_sequence_ = 0;
+    bool params_unsaved_ = false;
+    uint32_t param_saves_written_ = 0;
+    bool save_result_pending_ = false;
+    can::ParamSaveOutcome save_outcome_ = can::ParamSaveOutcome::Report;
 
     uint32_t tick_ = 0;
     uint8_t status_sequence_ = 0;

@@ -47,19 +47,21 @@ enum class Kind : uint8_t {
     ParamWrite = 11,
     ParamRead = 12,
     ParamReadback = 13,
-    AuthTag = 14,
-    KeyProvision = 15,
-    FirmwareStatus = 16,
-    FirmwareRxErrors = 17,
-    FirmwareAuthErrors = 18,
-    FirmwareAuthSession = 19,
-    TelemetryFollow = 20,
-    TelemetryMotion = 21,
-    TelemetryPosture = 22,
+    ParamSave = 14,
+    ParamSaveResult = 15,
+    AuthTag = 16,
+    KeyProvision = 17,
+    FirmwareStatus = 18,
+    FirmwareRxErrors = 19,
+    FirmwareAuthErrors = 20,
+    FirmwareAuthSession = 21,
+    TelemetryFollow = 22,
+    TelemetryMotion = 23,
+    TelemetryPosture = 24,
 };
-inline constexpr int kKindCount = 23;
-inline constexpr int kMessageCount = 32;
-inline constexpr int kSignalCount = 84;
+inline constexpr int kKindCount = 25;
+inline constexpr int kMessageCount = 34;
+inline constexpr int kSignalCount = 89;
 inline constexpr int kMaxSignalsPerMessage = 8;
 
 // CAN IDs by frame name.
@@ -87,6 +89,8 @@ inline constexpr uint16_t PostureSetpoint = 0x311;
 inline constexpr uint16_t ParamWrite = 0x320;
 inline constexpr uint16_t ParamRead = 0x321;
 inline constexpr uint16_t ParamReadback = 0x322;
+inline constexpr uint16_t ParamSave = 0x323;
+inline constexpr uint16_t ParamSaveResult = 0x324;
 inline constexpr uint16_t AuthTag = 0x3F0;
 inline constexpr uint16_t KeyProvision = 0x3F8;
 inline constexpr uint16_t FirmwareStatus = 0x400;
@@ -141,6 +145,11 @@ inline constexpr SignalSpec kSignals[kSignalCount] = {
     {"status", "1", 12, 4, false, SignalType::Enum, 0, 3, 0, 0, 0, 0, 0},
     {"param_id", "1", 16, 8, false, SignalType::Integer, 0, 255, 0, 0, 0, 0, 0},
     {"value", "SI", 24, 32, true, SignalType::Q16, -2147483647 - 1, 2147483647, 536870912, 29, 536870912, 29, 0},
+    {"query", "1", 12, 1, false, SignalType::Bool, 0, 1, 0, 0, 0, 0, 0},
+    {"outcome", "1", 12, 4, false, SignalType::Enum, 0, 4, 0, 0, 0, 0, 0},
+    {"store", "1", 16, 4, false, SignalType::Enum, 0, 4, 0, 0, 0, 0, 0},
+    {"unsaved", "1", 20, 1, false, SignalType::Bool, 0, 1, 0, 0, 0, 0, 0},
+    {"sequence", "1", 32, 31, false, SignalType::Integer, 0, 2147483647, 0, 0, 0, 0, 0},
     {"counter", "1", 0, 32, false, SignalType::Integer, 0, 2147483647, 0, 0, 0, 0, 0},
     {"mac", "1", 32, 32, true, SignalType::Integer, -2147483647 - 1, 2147483647, 0, 0, 0, 0, 0},
     {"part", "1", 0, 8, false, SignalType::Integer, 0, 2, 0, 0, 0, 0, 0},
@@ -213,20 +222,22 @@ inline constexpr MessageSpec kMessages[kMessageCount] = {
     {"ParamWrite", 0x320, 7, true, false, true, 0, 11, 0, MessageClass::Operator, 7, 0x0001, 34, 2},
     {"ParamRead", 0x321, 3, true, false, false, 0, 12, 0, MessageClass::Operator, 7, 0x0001, 36, 1},
     {"ParamReadback", 0x322, 7, true, false, false, 0, 13, 0, MessageClass::Operator, 0, 0x0080, 37, 3},
-    {"AuthTag", 0x3F0, 8, false, false, false, 0, 14, 0, MessageClass::Operator, 7, 0x0001, 40, 2},
-    {"KeyProvision", 0x3F8, 8, false, false, false, 0, 15, 0, MessageClass::Operator, 7, 0x0001, 42, 8},
-    {"FirmwareStatus", 0x400, 8, false, false, false, 100, 16, 0, MessageClass::Report, 0, 0x0080, 50, 6},
-    {"FirmwareRxErrors", 0x401, 8, false, false, false, 100, 17, 0, MessageClass::Report, 0, 0x0080, 56, 6},
-    {"FirmwareAuthErrors", 0x402, 8, false, false, false, 100, 18, 0, MessageClass::Report, 0, 0x0080, 62, 7},
-    {"FirmwareAuthSession", 0x403, 8, false, false, false, 100, 19, 0, MessageClass::Report, 0, 0x0080, 69, 2},
-    {"TelemetryFollow", 0x410, 8, false, false, false, 20, 20, 0, MessageClass::Report, 0, 0x0080, 71, 4},
-    {"TelemetryMotion", 0x411, 8, false, false, false, 20, 21, 0, MessageClass::Report, 0, 0x0080, 75, 4},
-    {"TelemetryPosture", 0x412, 8, false, false, false, 20, 22, 0, MessageClass::Report, 0, 0x0080, 79, 5},
+    {"ParamSave", 0x323, 2, true, false, true, 0, 14, 0, MessageClass::Operator, 7, 0x0001, 40, 1},
+    {"ParamSaveResult", 0x324, 8, true, false, false, 0, 15, 0, MessageClass::Operator, 0, 0x0080, 41, 4},
+    {"AuthTag", 0x3F0, 8, false, false, false, 0, 16, 0, MessageClass::Operator, 7, 0x0001, 45, 2},
+    {"KeyProvision", 0x3F8, 8, false, false, false, 0, 17, 0, MessageClass::Operator, 7, 0x0001, 47, 8},
+    {"FirmwareStatus", 0x400, 8, false, false, false, 100, 18, 0, MessageClass::Report, 0, 0x0080, 55, 6},
+    {"FirmwareRxErrors", 0x401, 8, false, false, false, 100, 19, 0, MessageClass::Report, 0, 0x0080, 61, 6},
+    {"FirmwareAuthErrors", 0x402, 8, false, false, false, 100, 20, 0, MessageClass::Report, 0, 0x0080, 67, 7},
+    {"FirmwareAuthSession", 0x403, 8, false, false, false, 100, 21, 0, MessageClass::Report, 0, 0x0080, 74, 2},
+    {"TelemetryFollow", 0x410, 8, false, false, false, 20, 22, 0, MessageClass::Report, 0, 0x0080, 76, 4},
+    {"TelemetryMotion", 0x411, 8, false, false, false, 20, 23, 0, MessageClass::Report, 0, 0x0080, 80, 4},
+    {"TelemetryPosture", 0x412, 8, false, false, false, 20, 24, 0, MessageClass::Report, 0, 0x0080, 84, 5},
 };
 
 // Index in kMessages of each kind's first instance, and its number of instances.
-inline constexpr uint8_t kKindFirstMessage[kKindCount] = {0, 1, 5, 9, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31};
-inline constexpr uint8_t kKindInstanceCount[kKindCount] = {1, 4, 4, 4, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+inline constexpr uint8_t kKindFirstMessage[kKindCount] = {0, 1, 5, 9, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33};
+inline constexpr uint8_t kKindInstanceCount[kKindCount] = {1, 4, 4, 4, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
 
 static_assert(static_cast<int>(::mht::ModeRequest::Idle) == 1, "catalogue enum ModeRequest differs from the C++ enum");
 static_assert(static_cast<int>(::mht::ModeRequest::Posture) == 2, "catalogue enum ModeRequest differs from the C++ enum");
@@ -250,6 +261,30 @@ static_assert(static_cast<int>(ParamStatus::Ok) == 0, "catalogue enum ParamStatu
 static_assert(static_cast<int>(ParamStatus::UnknownParam) == 1, "catalogue enum ParamStatus differs from the C++ enum");
 static_assert(static_cast<int>(ParamStatus::OutOfRange) == 2, "catalogue enum ParamStatus differs from the C++ enum");
 static_assert(static_cast<int>(ParamStatus::ReadOnly) == 3, "catalogue enum ParamStatus differs from the C++ enum");
+enum class ParamSaveOutcome : uint8_t {
+    Saved = 0,
+    RefusedActive = 1,
+    FlashError = 2,
+    NoStore = 3,
+    Report = 4,
+};
+static_assert(static_cast<int>(ParamSaveOutcome::Saved) == 0, "catalogue enum ParamSaveOutcome differs from the C++ enum");
+static_assert(static_cast<int>(ParamSaveOutcome::RefusedActive) == 1, "catalogue enum ParamSaveOutcome differs from the C++ enum");
+static_assert(static_cast<int>(ParamSaveOutcome::FlashError) == 2, "catalogue enum ParamSaveOutcome differs from the C++ enum");
+static_assert(static_cast<int>(ParamSaveOutcome::NoStore) == 3, "catalogue enum ParamSaveOutcome differs from the C++ enum");
+static_assert(static_cast<int>(ParamSaveOutcome::Report) == 4, "catalogue enum ParamSaveOutcome differs from the C++ enum");
+enum class ParamStoreState : uint8_t {
+    Stored = 0,
+    Older = 1,
+    Blank = 2,
+    Corrupt = 3,
+    NoStore = 4,
+};
+static_assert(static_cast<int>(ParamStoreState::Stored) == 0, "catalogue enum ParamStoreState differs from the C++ enum");
+static_assert(static_cast<int>(ParamStoreState::Older) == 1, "catalogue enum ParamStoreState differs from the C++ enum");
+static_assert(static_cast<int>(ParamStoreState::Blank) == 2, "catalogue enum ParamStoreState differs from the C++ enum");
+static_assert(static_cast<int>(ParamStoreState::Corrupt) == 3, "catalogue enum ParamStoreState differs from the C++ enum");
+static_assert(static_cast<int>(ParamStoreState::NoStore) == 4, "catalogue enum ParamStoreState differs from the C++ enum");
 enum class AuthState : uint8_t {
     NoKey = 0,
     Ready = 1,
@@ -541,7 +576,46 @@ constexpr void unpack(const SignalValues& v, ParamReadbackMsg& m) {
     m.value = Q16::from_raw(v.value[2]);
 }
 
-// AuthTag: Follows every authenticated command (ModeRequest, OperatorHeartbeat, FormationSetpoint, PostureSetpoint, ParamWrite): its freshness counter and truncated SipHash-2-4 MAC. Sent once per command, so its rate is theirs (~30/s).
+// ParamSave: Save the parameters in force to flash, so they survive power loss (or, with query, only report the store). Refused while the robot drives (a sector erase stalls flash for up to ~115 ms). The firmware answers with ParamSaveResult.
+struct ParamSaveMsg {
+    bool query{};  // 1, 1: write nothing, only answer with the store's state
+};
+template <>
+struct KindOf<ParamSaveMsg> {
+    static constexpr Kind value = Kind::ParamSave;
+};
+constexpr void pack(const ParamSaveMsg& m, SignalValues& v) {
+    v.value[0] = m.query ? 1 : 0;
+}
+constexpr void unpack(const SignalValues& v, ParamSaveMsg& m) {
+    m.query = v.value[0] != 0;
+}
+
+// ParamSaveResult: Answer to ParamSave, and sent once after boot (outcome Report): the outcome and what the parameter store holds.
+struct ParamSaveResultMsg {
+    ParamSaveOutcome outcome{};  // 1, Saved (also when flash already held the set in force: nothing written); RefusedActive: POSTURE, FOLLOW or LEADER_LOST; FlashError: erase/program/read-back failed, the old set stays in flash; NoStore: this build has no flash; Report: query or boot
+    ParamStoreState store{};  // 1, Stored: the set in force came from or was saved to flash record `sequence`; Older: the newest record failed validation, the older one is in force; Blank: nothing ever saved, defaults (not a fault); Corrupt: a committed record failed CRC or validation and no bank was usable, defaults (fault 0x0700 reported here, not latched); NoStore: no flash
+    bool unsaved{};  // 1, the set in force has ParamWrite changes not saved yet
+    uint32_t sequence{};  // 1, sequence number of the flash record of the set in force (0 = none)
+};
+template <>
+struct KindOf<ParamSaveResultMsg> {
+    static constexpr Kind value = Kind::ParamSaveResult;
+};
+constexpr void pack(const ParamSaveResultMsg& m, SignalValues& v) {
+    v.value[0] = static_cast<int32_t>(m.outcome);
+    v.value[1] = static_cast<int32_t>(m.store);
+    v.value[2] = m.unsaved ? 1 : 0;
+    v.value[3] = static_cast<int32_t>(m.sequence);
+}
+constexpr void unpack(const SignalValues& v, ParamSaveResultMsg& m) {
+    m.outcome = static_cast<ParamSaveOutcome>(v.value[0]);
+    m.store = static_cast<ParamStoreState>(v.value[1]);
+    m.unsaved = v.value[2] != 0;
+    m.sequence = static_cast<uint32_t>(v.value[3]);
+}
+
+// AuthTag: Follows every authenticated command (ModeRequest, OperatorHeartbeat, FormationSetpoint, PostureSetpoint, ParamWrite, ParamSave): its freshness counter and truncated SipHash-2-4 MAC. Sent once per command, so its rate is theirs (~30/s).
 struct AuthTagMsg {
     uint32_t counter{};  // 1, freshness counter: above the last one the firmware accepted this boot (FirmwareAuthSession.last_counter), at most 10000 more
     int32_t mac{};  // 1, low 32 bits of SipHash-2-4(key, 'M', epoch, ID, DLC, data, counter): a bit pattern, read it as u32
@@ -773,7 +847,7 @@ constexpr void unpack(const SignalValues& v, TelemetryPostureMsg& m) {
 }
 
 // X-macro over every message struct, for code that must handle each kind.
-#define MHT_CAN_FOR_EACH_MSG(X) X(EstopMsg) X(JointVoltageCmdMsg) X(JointAnglesMsg) X(JointRatesMsg) X(ImuGyroMsg) X(ImuAccelMsg) X(LeaderMeasurementMsg) X(ModeRequestMsg) X(OperatorHeartbeatMsg) X(FormationSetpointMsg) X(PostureSetpointMsg) X(ParamWriteMsg) X(ParamReadMsg) X(ParamReadbackMsg) X(AuthTagMsg) X(KeyProvisionMsg) X(FirmwareStatusMsg) X(FirmwareRxErrorsMsg) X(FirmwareAuthErrorsMsg) X(FirmwareAuthSessionMsg) X(TelemetryFollowMsg) X(TelemetryMotionMsg) X(TelemetryPostureMsg)
+#define MHT_CAN_FOR_EACH_MSG(X) X(EstopMsg) X(JointVoltageCmdMsg) X(JointAnglesMsg) X(JointRatesMsg) X(ImuGyroMsg) X(ImuAccelMsg) X(LeaderMeasurementMsg) X(ModeRequestMsg) X(OperatorHeartbeatMsg) X(FormationSetpointMsg) X(PostureSetpointMsg) X(ParamWriteMsg) X(ParamReadMsg) X(ParamReadbackMsg) X(ParamSaveMsg) X(ParamSaveResultMsg) X(AuthTagMsg) X(KeyProvisionMsg) X(FirmwareStatusMsg) X(FirmwareRxErrorsMsg) X(FirmwareAuthErrorsMsg) X(FirmwareAuthSessionMsg) X(TelemetryFollowMsg) X(TelemetryMotionMsg) X(TelemetryPostureMsg)
 
 }  // namespace mht::can
 // clang-format on

@@ -1,5 +1,5 @@
 // hal.hpp for the FRDM-K64F: clocks, PIT, FlexCAN0, WDOG, the RGB LED and the FTFE flash
-// (command key and boot epoch).
+// (command key, boot epoch and the saved parameters).
 //
 // Every input and output is a CAN frame through the firmware's CAN I/O layer
 // (firmware/app/can_io.hpp), the same one the host HALs use: read_inputs drains the FlexCAN
@@ -34,6 +34,7 @@ struct BoardState {
     uint32_t tx_failures = 0;
     uint32_t tick_start_us = 0;
     CommandAuthBoot auth{};  // the boot outcome, for a debugger (also reported on CAN)
+    storage::ParamLoadOutcome params = storage::ParamLoadOutcome::Defaults;  // likewise
 };
 BoardState board;
 // Static storage: the decoder state and the parameter scratch copy are a few hundred bytes.
@@ -62,6 +63,10 @@ void init() {
         k64f::ftfe_flash_device(), k64f::kKeySector,
         {k64f::kEpochSectors[0], k64f::kEpochSectors[1]}};
     board.auth = boot_command_auth(g_can_io, store, security::ProvisioningCondition{false});
+    // The saved parameter set (ParamSave) before the first control step; the outcome goes out
+    // in the first tick's ParamSaveResult. Only reads: no flash stall at boot.
+    const storage::ParamStoreLayout params{{k64f::kParamSectors[0], k64f::kParamSectors[1]}};
+    board.params = g_can_io.boot_param_store(k64f::ftfe_flash_device(), params).outcome;
 }
 
 uint32_t now_us() { return k64f::pit_now_us(); }

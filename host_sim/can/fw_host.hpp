@@ -26,7 +26,7 @@ struct FwHostConfig {
     int64_t max_ticks = 0;
     // Authenticated commands. flash_path empty: the firmware is keyed with `key` and a random
     // boot epoch (a RAM-provisioned robot). Otherwise the file is the robot's flash (a
-    // FlashEmulator: key sector 0, boot-epoch banks 1 and 2) and the firmware boots as the
+    // FlashEmulator: key sector 0, boot-epoch banks 1 and 2, parameter banks 3 and 4) and the firmware boots as the
     // K64F would: key from the record (none: unprovisioned), epoch advanced and committed;
     // KeyProvision frames write the key there, refused over an existing one unless
     // provision_strap (the PROVISION jumper) is set.

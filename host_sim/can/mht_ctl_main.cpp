@@ -6,6 +6,7 @@
 //   mht_ctl --can IFACE set [--range M] [--bearing DEG] [--turn-override 0|1]
 //                           [--pitch DEG --roll DEG --height M --separation M]
 //   mht_ctl --can IFACE param get NAME | param set NAME VALUE | param list
+//   mht_ctl --can IFACE param save | param store   save the set in force to flash | its state
 //   mht_ctl --can IFACE monitor [--count N]        one line per status frame (100 ms)
 //   mht_ctl --can IFACE --key FILE provision       write the robot's command key (KeyProvision)
 //   mht_ctl --key FILE key                         the key's fingerprint (no bus)
@@ -232,7 +233,7 @@ int cmd_param_list() {
 }
 
 int cmd_param(OperatorConsole& c, const std::string& op, const std::string& name, const std::optional<double>& value) {
-    if (op != "get" && op != "set") return bad_input("param " + op + ": expected get, set or list");
+    if (op != "get" && op != "set") return bad_input("param " + op + ": expected get, set, list, save or store");
     const int id = find_param_field<double>(name.c_str());
     if (id < 0) return bad_input("param " + name + ": unknown parameter (mht_ctl param list shows them)");
     const ParamField<double>& field = kParamFields<double>[id];
@@ -273,6 +274,57 @@ int cmd_param(OperatorConsole& c, const std::string& op, const std::string& name
     }
     std::printf("%s = %.6g %s%s\n", field.name, in_force, field.unit, op == "set" ? " (read back)" : "");
     return 0;
+}
+
+const char* store_state_name(ParamStoreState s) {
+    switch (s) {
+        case ParamStoreState::Stored:
+            return "stored";
+        case ParamStoreState::Older:
+            return "older (the newest record failed validation)";
+        case ParamStoreState::Blank:
+            return "blank (never saved: defaults)";
+        case ParamStoreState::Corrupt:
+            return "CORRUPT (no usable bank: defaults)";
+        case ParamStoreState::NoStore:
+            return "none (no flash)";
+    }
+    return "?";
+}
+
+// ParamSave (query: only the store's state), as a pair like every event frame: the firmware
+// answers a second copy without writing again (flash already holds the set in force).
+int cmd_param_save(OperatorConsole& c, bool query) {
+    ParamSaveMsg m;
+    m.query = query;
+    if (!c.send(m, 2)) return unsigned_command();
+    std::optional<ParamSaveResultMsg> res;
+    const bool ok = c.pump(kReplyTimeoutMs, [&](const RxResult& r) {
+        ParamSaveResultMsg a;
+        // The boot report (Report) of a firmware that just started is not our answer.
+        if (r.read(a) && (query || a.outcome != ParamSaveOutcome::Report)) res = a;
+        return res.has_value();
+    });
+    if (!ok) return no_answer("ParamSaveResult");
+    char b[200];
+    std::snprintf(b, sizeof b, "parameter store: %s, sequence %u%s", store_state_name(res->store), res->sequence,
+                  res->unsaved ? ", unsaved changes in force" : "");
+    switch (res->outcome) {
+        case ParamSaveOutcome::Saved:
+        case ParamSaveOutcome::Report:
+            std::printf("%s%s\n", res->outcome == ParamSaveOutcome::Saved ? "saved; " : "", b);
+            return 0;
+        case ParamSaveOutcome::RefusedActive:
+            std::fprintf(stderr, "mht_ctl: param save: refused while driving (POSTURE/FOLLOW/LEADER_LOST): mode idle first; %s\n", b);
+            return 1;
+        case ParamSaveOutcome::FlashError:
+            std::fprintf(stderr, "mht_ctl: param save: flash error, the previous set stays in flash; %s\n", b);
+            return 1;
+        case ParamSaveOutcome::NoStore:
+            std::fprintf(stderr, "mht_ctl: param save: this firmware has no parameter flash\n");
+            return 1;
+    }
+    return 1;
 }
 
 int cmd_monitor(OperatorConsole& c, int count) {
@@ -324,8 +376,8 @@ int main(int argc, char** argv) {
     set->add_option("--roll", sp.roll_deg, "posture roll, deg");
     set->add_option("--height", sp.height, "posture height, m");
     set->add_option("--separation", sp.separation, "wheel separation, m");
-    CLI::App* param = app.add_subcommand("param", "get|set NAME [VALUE], list");
-    param->add_option("OP", param_op, "get|set|list")->required();
+    CLI::App* param = app.add_subcommand("param", "get|set NAME [VALUE], list, save (to flash), store (its state)");
+    param->add_option("OP", param_op, "get|set|list|save|store")->required();
     param->add_option("NAME", param_name, "parameter name, e.g. lf.kp_x");
     param->add_option("VALUE", param_value, "new value in the parameter's SI unit");
     CLI::App* monitor = app.add_subcommand("monitor", "live status, one line per status frame");
@@ -362,6 +414,10 @@ int main(int argc, char** argv) {
         if (mode->parsed()) return cmd_mode(console, mode_name_arg);
         if (estop->parsed()) return cmd_estop(console);
         if (set->parsed()) return cmd_set(console, sp);
+        if (param->parsed() && (param_op == "save" || param_op == "store")) {
+            if (!param_name.empty()) return bad_input("param " + param_op + ": takes no NAME");
+            return cmd_param_save(console, param_op == "store");
+        }
         if (param->parsed()) return cmd_param(console, param_op, param_name, param_value);
         if (monitor->parsed()) return cmd_monitor(console, count);
         if (provision->parsed()) return cmd_provision(console, key);

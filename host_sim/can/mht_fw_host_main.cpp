@@ -5,7 +5,8 @@
 //               [--key FILE | --flash FILE [--provision-strap]]
 // Command key (host_sim/can/README.md): --key FILE (default: the development key) with a
 // random boot epoch, or --flash FILE, the robot's emulated flash, booted as the K64F does
-// (key record, committed boot epoch, KeyProvision frames written there).
+// (key record, committed boot epoch, KeyProvision frames written there; the parameters saved by
+// ParamSave loaded before the first tick).
 // Ends on SIGINT/SIGTERM, after N ticks, or (lockstep) when the plant has been silent for
 // --idle-timeout seconds. Exit status: 0, 2 on bad input (no such interface), 1 internal.
 #include <CLI/CLI.hpp>
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
     app.add_option("--ticks", ticks, "stop after N control ticks (0 = never)");
     app.add_option("--idle-timeout", idle_s, "lockstep: stop when the plant has been silent this long, s");
     auto* key_opt = app.add_option("--key", key_file, "command key file, 32 hex digits (default: the development key)");
-    app.add_option("--flash", flash_file, "the robot's flash image (created blank): key record and boot epoch")
+    app.add_option("--flash", flash_file, "the robot's flash image (created blank): key record, boot epoch, saved parameters")
         ->excludes(key_opt);
     app.add_flag("--provision-strap", strap, "with --flash: the PROVISION jumper is set (a key may be replaced)");
     try {

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <memory>
 #include <random>
 #include <thread>
@@ -60,6 +61,35 @@ void say_hello() {
 // FlashDevice for KeyProvision frames).
 std::unique_ptr<sim::FlashEmulator> g_flash;
 
+// The K64F's storage window (hal/k64f/ftfe_flash.hpp): key, two epoch banks, two parameter banks.
+constexpr uint32_t kFlashSectors = 5;
+constexpr uint32_t kFlashSectorsBeforeParams = 3;
+constexpr storage::ParamStoreLayout kParamLayout{{3, 4}};
+
+// A flash file written before the parameter banks existed (3 sectors) is extended with erased
+// sectors, so its key and epoch survive (the emulator would start a file of another size blank).
+void extend_old_flash_file(const std::string& path) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec || size != uintmax_t{kFlashSectorsBeforeParams} * storage::kSectorBytes) return;
+    FILE* f = std::fopen(path.c_str(), "ab");
+    if (f == nullptr) return;  // the emulator reports the problem when it opens the file
+    for (uint32_t i = 0; i < (kFlashSectors - kFlashSectorsBeforeParams) * storage::kSectorBytes; ++i) {
+        std::fputc(storage::kErasedByte, f);
+    }
+    std::fclose(f);
+}
+
+void boot_params() {
+    static const char* const state[] = {"loaded", "the newest record failed validation, the older one loaded",
+                                        "blank (never saved): defaults",
+                                        "CORRUPT (no usable bank): defaults, reported in ParamSaveResult",
+                                        "none"};
+    const storage::ParamLoadReport r = g_io.boot_param_store(g_flash->device(), kParamLayout);
+    std::fprintf(stderr, "mht_fw_host: flash %s: parameters %s, sequence %u\n", g_config.flash_path.c_str(),
+                 state[static_cast<int>(g_io.param_store_state())], r.sequence);
+}
+
 void boot_auth() {
     if (g_config.flash_path.empty()) {
         // No flash to keep an epoch in: a random one per boot, so a frame recorded in an
@@ -70,7 +100,8 @@ void boot_auth() {
         return;
     }
     try {
-        g_flash = std::make_unique<sim::FlashEmulator>(g_config.flash_path, 3);
+        extend_old_flash_file(g_config.flash_path);
+        g_flash = std::make_unique<sim::FlashEmulator>(g_config.flash_path, kFlashSectors);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "mht_fw_host: --flash %s: %s\n", g_config.flash_path.c_str(), e.what());
         std::exit(2);
@@ -82,6 +113,7 @@ void boot_auth() {
     std::fprintf(stderr, "mht_fw_host: flash %s: key %s, boot epoch %s%u\n", g_config.flash_path.c_str(),
                  key_status[static_cast<int>(boot.key)], boot.epoch.ok() ? "" : "NOT committed, ",
                  boot.epoch.epoch);
+    boot_params();
 }
 }  // namespace
 

@@ -102,12 +102,12 @@ TEST(CanBusLoad, TheControlLoopFramesRunAtTheControlRate) {
 
 TEST(CanBusLoad, OperatorCommandsThatMoveTheRobotAreAuthenticatedAndEstopIsNot) {
     for (Kind kind : {Kind::ModeRequest, Kind::OperatorHeartbeat, Kind::FormationSetpoint,
-                      Kind::PostureSetpoint, Kind::ParamWrite}) {
+                      Kind::PostureSetpoint, Kind::ParamWrite, Kind::ParamSave}) {
         EXPECT_TRUE(kMessages[message_index(kind)].authenticated) << kMessages[message_index(kind)].name;
     }
     int authenticated = 0;
     for (const MessageSpec& m : kMessages) authenticated += m.authenticated ? 1 : 0;
-    EXPECT_EQ(authenticated, 5);
+    EXPECT_EQ(authenticated, 6);
     EXPECT_FALSE(kMessages[message_index(Kind::Estop)].authenticated);
     // The tag comes after its command on a busy bus: a higher ID loses arbitration.
     for (const MessageSpec& m : kMessages) {

@@ -70,6 +70,15 @@ ENUMS = {
         "ctype": "ParamStatus", "generate": True,
         "values": [(0, "Ok"), (1, "UnknownParam"), (2, "OutOfRange"), (3, "ReadOnly")],
     },
+    "ParamSaveOutcome": {
+        "ctype": "ParamSaveOutcome", "generate": True,
+        "values": [(0, "Saved"), (1, "RefusedActive"), (2, "FlashError"), (3, "NoStore"),
+                   (4, "Report")],
+    },
+    "ParamStoreState": {
+        "ctype": "ParamStoreState", "generate": True,
+        "values": [(0, "Stored"), (1, "Older"), (2, "Blank"), (3, "Corrupt"), (4, "NoStore")],
+    },
     "AuthState": {
         "ctype": "AuthState", "generate": True,
         "values": [(0, "NoKey"), (1, "Ready"), (2, "NoEpoch")],
@@ -211,12 +220,34 @@ MESSAGES = [
              integer("param_id", 16, 8, "1", 0, 255, "parameter index (parameter table)"),
              q16("value", 24, 32, True, "1/65536", "SI", -32768, "32767.9999847412109375",
                  "value in force as Q16.16 in the parameter's SI unit")]),
+    message("ParamSave", 0x323, 2, "operator", "OPERATOR", ["FW"], None, True,
+            "Save the parameters in force to flash, so they survive power loss (or, with "
+            "query, only report the store). Refused while the robot drives (a sector erase "
+            "stalls flash for up to ~115 ms). The firmware answers with ParamSaveResult.",
+            [flag("query", 12, "1: write nothing, only answer with the store's state")],
+            authenticated=True),
+    message("ParamSaveResult", 0x324, 8, "operator", "FW", ["OPERATOR"], None, True,
+            "Answer to ParamSave, and sent once after boot (outcome Report): the outcome and "
+            "what the parameter store holds.",
+            [enum("outcome", 12, 4, "ParamSaveOutcome", "Saved (also when flash already held "
+                  "the set in force: nothing written); RefusedActive: POSTURE, FOLLOW or "
+                  "LEADER_LOST; FlashError: erase/program/read-back failed, the old set stays "
+                  "in flash; NoStore: this build has no flash; Report: query or boot"),
+             enum("store", 16, 4, "ParamStoreState", "Stored: the set in force came from or "
+                  "was saved to flash record `sequence`; Older: the newest record failed "
+                  "validation, the older one is in force; Blank: nothing ever saved, defaults "
+                  "(not a fault); Corrupt: a committed record failed CRC or validation and no "
+                  "bank was usable, defaults (fault 0x0700 reported here, not latched); "
+                  "NoStore: no flash"),
+             flag("unsaved", 20, "the set in force has ParamWrite changes not saved yet"),
+             integer("sequence", 32, 31, "1", 0, 2147483647,
+                     "sequence number of the flash record of the set in force (0 = none)")]),
     # Authentication (firmware/security/README.md). Above every command ID: a command queued
     # with its tag wins arbitration and arrives first. No E2E: the MAC covers what the CRC and
     # alive counter would, and the 8 bytes are taken.
     message("AuthTag", 0x3F0, 8, "operator", "OPERATOR", ["FW"], None, False,
             "Follows every authenticated command (ModeRequest, OperatorHeartbeat, "
-            "FormationSetpoint, PostureSetpoint, ParamWrite): its freshness counter and "
+            "FormationSetpoint, PostureSetpoint, ParamWrite, ParamSave): its freshness counter and "
             "truncated SipHash-2-4 MAC. Sent once per command, so its rate is theirs (~30/s).",
             [integer("counter", 0, 32, "1", 0, 2147483647,
                      "freshness counter: above the last one the firmware accepted this boot "
