@@ -6,7 +6,8 @@
 # unprovisioned (status NO_KEY, a parameter write refused), `mht_ctl --key K provision` writes
 # the key and the firmware accepts commands signed with it; a second key is refused (no
 # PROVISION strap); after a restart the key is loaded from flash with a new boot epoch and
-# the development key's commands are refused as forged.
+# the development key's commands are refused as forged. A parameter saved with `param save`
+# (ParamSave) is in force after that restart.
 #   MHT_BIN_DIR=build/host/bin tests/hil/hil_ctl.sh
 set -uo pipefail
 
@@ -38,6 +39,7 @@ check "status reports the mode and the rx counters" 0 "^mode IDLE fault 0x0000 .
 check "param set lf.kp_x 2.5 is confirmed by the read-back" 0 "^lf.kp_x = 2.5 1/s \(read back\)" -- $ctl param set lf.kp_x 2.5
 sleep 1.1
 check "param get reads the new value" 0 "^lf.kp_x = 2.5 " -- $ctl param get lf.kp_x
+check "param save without --flash: no parameter flash, exit 1" 1 "has no parameter flash" -- $ctl param save
 check "param set out of range: message, exit 2" 2 "out of range \[0, 100\]" -- $ctl param set lf.kp_x 1000
 check "param set that breaks consistency: refused by the firmware, exit 1" 1 "refused" -- $ctl param set setpoint.height_min 1.9
 check "unknown parameter: message, exit 2" 2 "unknown parameter" -- $ctl param get lf.nope
@@ -68,6 +70,7 @@ check "unprovisioned: a parameter write is refused (no read-back), exit 1" 1 "no
 check "unprovisioned: the refusals are counted (no_key)" 0 "no_key [1-9]" -- $kctl status
 check "mht_ctl provision writes the key and the firmware accepts it" 0 "^provisioned: .*0x[0-9A-F]{8}" -- $kctl provision
 check "a signed parameter write is now confirmed by the read-back" 0 "^lf.kp_x = 3.5 1/s \(read back\)" -- $kctl param set lf.kp_x 3.5
+check "param save writes the set in force to flash" 0 "^saved; parameter store: stored, sequence 1$" -- $kctl param save
 check "a second key without the PROVISION strap is refused, exit 1" 1 "does not accept this key" -- $bin/mht_ctl --can vcan0 --key /tmp/other.key provision
 check "ESTOP needs no key" 0 "^mode ESTOP" -- $bin/mht_ctl --can vcan0 --key /tmp/other.key estop
 kill $fw; wait $fw
@@ -75,6 +78,8 @@ kill $fw; wait $fw
 fw=$!
 sleep 1
 check "after a restart: the key from flash, a new boot epoch" 0 "auth READY epoch 2 " -- $kctl status
+check "after a restart: the saved parameter is in force" 0 "^lf.kp_x = 3.5 " -- $kctl param get lf.kp_x
+check "param store reports the record loaded at boot" 0 "^parameter store: stored, sequence 1$" -- $kctl param store
 check "the development key is refused on this robot, exit 1" 1 "no ParamReadback" -- $ctl param set lf.kp_x 4.5
 check "and counted as forged" 0 "forged [1-9]" -- $kctl status
 kill $fw; wait $fw
