@@ -384,5 +384,42 @@ TEST(FtfeContract, PowerCutAtEveryCommandOfASaveLoadsTheOldOrTheNewSet) {
     EXPECT_EQ(loaded_old, cuts - 1);
 }
 
+TEST(FtfeContract, PowerCutWhileProvisioningLeavesNoKeyOrTheWholeKey) {
+    security::SipHashKey key{};
+    for (uint8_t i = 0; i < security::kSipHashKeyBytes; ++i)
+        key.bytes[i] = static_cast<uint8_t>(3 * i + 1);
+    const uint32_t ops = storage::record_operation_count(security::kKeyPayloadBytes);
+    int present = 0;
+    for (uint32_t op = 0; op < ops; ++op) {
+        for (uint32_t p = 0; p <= kPhraseBytes; ++p) {
+            std::vector<uint8_t> after_cut;
+            {
+                FakeFtfe f;
+                f.cut_command = op;
+                f.cut_progress = p;
+                EXPECT_EQ(security::provision_key(f.device(), kKeySector, key, {}),
+                          security::ProvisionResult::FlashError);
+                after_cut = f.image();
+            }
+            FakeFtfe rebooted(after_cut);
+            security::SipHashKey loaded{};
+            const security::KeyStatus s = security::load_key(rebooted.device(), kKeySector, loaded);
+            if (s == security::KeyStatus::Present) {
+                EXPECT_EQ(std::memcmp(loaded.bytes, key.bytes, sizeof key.bytes), 0);
+                EXPECT_TRUE(op + 1 == ops && p == kPhraseBytes) << op << " " << p;
+                ++present;
+                continue;
+            }
+            // A torn key counts as none: provisioning again needs no strap.
+            ASSERT_EQ(security::provision_key(rebooted.device(), kKeySector, key, {}),
+                      security::ProvisionResult::Written)
+                << op << " " << p;
+            ASSERT_EQ(security::load_key(rebooted.device(), kKeySector, loaded),
+                      security::KeyStatus::Present);
+        }
+    }
+    EXPECT_EQ(present, 1);
+}
+
 }  // namespace
 }  // namespace mht::k64f
