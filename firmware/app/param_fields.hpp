@@ -121,7 +121,7 @@ inline constexpr ParamField<T> kParamFields[] = {
     MHT_PARAM("enh.k_track", enh.k_track, 0.1, 100.0, "1/s"),
     MHT_PARAM("enh.est.alpha_still", enh.estimator.alpha_still, 0.01, 1.0, "1"),
     MHT_PARAM("enh.est.beta_still", enh.estimator.beta_still, 0.0, 1.0, "1"),
-    MHT_PARAM("enh.turn_servo_band", enh.turn_servo_band, 0.0, 1.0, "rad/s"),
+    MHT_PARAM("enh.turn_servo_full", enh.turn_servo_full, 0.0, 1.0, "rad/s"),
     MHT_PARAM("enh.est.manoeuvre", enh.estimator.manoeuvre, 0.0, 1.0, "m"),
     MHT_PARAM("enh.est.manoeuvre_lateral", enh.estimator.manoeuvre_lateral, 0.0, 1.0, "m"),
     MHT_PARAM("stuck.command_rate", stuck.command_rate, 0.01, 10.0, "rad/s"),
@@ -134,6 +134,7 @@ inline constexpr ParamField<T> kParamFields[] = {
     MHT_PARAM("gate.range_rate", gate.range_rate, 0.0, 100.0, "m/s"),
     MHT_PARAM("gate.bearing_rate", gate.bearing_rate, 0.0, 100.0, "rad/s"),
     MHT_PARAM("enh.lateral_first", enh.lateral_first, 0.0, 1.0, "m"),
+    MHT_PARAM("enh.turn_servo_band", enh.turn_servo_band, 0.0, 1.0, "rad/s"),
 };
 
 #undef MHT_PARAM

@@ -36,8 +36,8 @@
 //      itself shrinks, so the turn goes first (corner seed 4: 6.65 -> 5.2 deg).
 //   6. Turn-rate servo: skid makes the chassis turn at only a fraction of the kinematic rate
 //      (0.65 on the robot, 0.2 in LMS; more with wider wheel separation). The wheel command is
-//        omega_cmd = omega_d (1 + k_skid s) + turn_kp e + turn_ki Int(e),
-//        e = dead_zone(omega_d - gyro, turn_servo_band)
+//        omega_cmd = omega_d (1 + k_skid s) + turn_kp e + turn_ki Int(w e),
+//        e = dead_zone(omega_d - gyro, turn_servo_band), w = min(|omega_d| / turn_servo_full, 1)
 //      the first term the expected skid at separation s, the PI on the gyro the rest.
 //      The turn override (ramp) holds omega_d = omega_cmd = 0 with the integral frozen.
 #pragma once
@@ -71,6 +71,7 @@ struct EnhancedFollowerParams {
     T turn_kp = num<T>(1.0);           // 1
     T turn_ki = num<T>(6.0);           // 1/s
     T turn_cmd_max = num<T>(1.0);      // rad/s, the servo's output limit
+    T turn_servo_full = num<T>(0.05);  // rad/s: the integral's growth fades in over |omega_d| in [0, this]
     T turn_servo_band = num<T>(0.01);  // rad/s: rate errors inside this band are not servoed
     T integral_bleed_tau = num<T>(0.5);  // s, parked: the turn integral decays with this
     T max_speed = num<T>(kPhysicalEnvelope.max_speed_mps);           // m/s
@@ -277,16 +278,23 @@ EnhancedFollowerOutput<T> EnhancedFollower<T>::step(const EnhancedFollowerParams
         turn_integral_.add(bled, num<T>(1.0));
         out.omega_cmd = expected;  // 0 once the shaper has brought omega_d to 0
     } else {
-        // On the rate error outside a band, at any omega_d: the band keeps the gyro's bias
-        // (sigma 0.1 deg/s, 1.4 deg of heading in 12 s) from steering a robot asked to go
-        // straight; the position loop does that better. (A fade of the servo with |omega_d|
-        // did the same but multiplied the servo's output by |omega_d| / 0.05 rad/s: where the
-        // gyro disagreed by 1 rad/s the command moved 20 times as fast as omega_d, and a 1 mm
-        // difference in e_y turned a wheel's voltage round. Here d omega_cmd / d omega_d is
-        // at most 1 + k_skid s + turn_kp.)
+        // The rate error outside a band: the band keeps the gyro's bias (sigma 0.1 deg/s,
+        // 1.4 deg of heading in 12 s) out of the servo. The integral only builds up with
+        // |omega_d| (faded in over [0, turn_servo_full]): asked to go straight, it would wind
+        // against the chassis's stiction (MuJoCo: a robot that does not turn below some
+        // command, then lurches; quarter_circle seed 4 lagged 1.07 m with an unfaded integral)
+        // and steer by what bias the band lets through; the position loop does that better.
+        // Only its growth is faded, not the servo's output: fading the output multiplied it by
+        // |omega_d| / 0.05 rad/s, so where the gyro disagreed by 1 rad/s the command moved 20
+        // times as fast as omega_d and a 1 mm Q16 difference in e_y turned a wheel's voltage
+        // round (the overflow property test). Now d omega_cmd / d omega_d is 1 + k_skid s +
+        // turn_kp, plus what one tick adds to the integral.
+        const T full = abs_of(p.turn_servo_full);
+        const T weight = full > zero<T>() ? min_of(abs_of(out.omega_d) / full, num<T>(1.0))
+                                          : num<T>(1.0);
         const T error = dead_zone(out.omega_d - in.gyro_z, abs_of(p.turn_servo_band));
         const T limit = abs_of(p.turn_cmd_max);
-        turn_integral_.add(clamp_term(p.turn_ki * error), in.dt);
+        turn_integral_.add(clamp_term(weight * p.turn_ki * error), in.dt);
         turn_integral_.clamp_to(limit);
         const T raw = expected + clamp_term(p.turn_kp * error) + turn_integral_.value();
         const ClampedValue<T> c = clamp_with_side(raw, limit);
