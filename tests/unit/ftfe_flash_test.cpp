@@ -17,6 +17,7 @@
 #include "hal/k64f/ftfe_flash.hpp"
 #include "hal/k64f/ftfe_sequence.hpp"
 #include "tests/unit/ftfe_fake.hpp"
+#include "tests/unit/param_variants.hpp"
 
 namespace mht::k64f {
 namespace {
@@ -247,13 +248,7 @@ TEST(FtfeWatchdog, AHungControllerLetsThe100MsWatchdogResetAfterTheBudget) {
 
 constexpr storage::ParamStoreLayout kParamLayout{{kParamSectors[0], kParamSectors[1]}};
 
-Params<Q16> variant(int k) {
-    Params<Q16> p = default_params<Q16>();
-    EXPECT_TRUE(set_param(p, "lf.kp_x", Q16::from_double(0.5 + 0.01 * k)).ok());
-    EXPECT_TRUE(set_param(p, "pid.hip.kp", Q16::from_double(3.0 + 0.25 * k)).ok());
-    EXPECT_TRUE(set_param(p, "timeout.command", Q16::from_double(0.1 + 0.02 * k)).ok());
-    return p;
-}
+Params<Q16> variant(int k) { return mht::test::param_variant(k); }
 
 // Equal sets encode to equal records (param_codec.hpp: every field, in table order).
 bool same_params(const Params<Q16>& a, const Params<Q16>& b) {

@@ -16,6 +16,8 @@
 #include "host_sim/flash_emulator/flash_emulator.hpp"
 
 namespace mht::storage {
+#include "tests/unit/param_variants.hpp"
+
 namespace {
 
 using sim::FlashEmulator;
@@ -35,14 +37,7 @@ bool same_params(const Params<Q16>& a, const Params<Q16>& b) {
     return true;
 }
 
-// A valid set that differs from the defaults in a few fields, distinct for each k.
-Params<Q16> variant(int k) {
-    Params<Q16> p = default_params<Q16>();
-    EXPECT_TRUE(set_param(p, "lf.kp_x", Q16::from_double(0.5 + 0.01 * k)).ok());
-    EXPECT_TRUE(set_param(p, "pid.hip.kp", Q16::from_double(3.0 + 0.25 * k)).ok());
-    EXPECT_TRUE(set_param(p, "timeout.command", Q16::from_double(0.1 + 0.02 * k)).ok());
-    return p;
-}
+Params<Q16> variant(int k) { return mht::test::param_variant(k); }
 
 uint32_t crc32_bitwise(const std::vector<uint8_t>& d) {
     uint32_t c = 0xFFFFFFFFu;
