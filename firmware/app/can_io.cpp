@@ -20,8 +20,8 @@ uint32_t saturating_add(uint32_t a, uint32_t b) { return a > UINT32_MAX - b ? UI
 
 uint16_t clamp_u16(uint32_t v) { return v > 0xFFFFu ? uint16_t{0xFFFF} : static_cast<uint16_t>(v); }
 
-// FirmwareAuthSession's fields are 31-bit (the codec's int32 range).
-constexpr uint32_t kCounterFieldMax = 0x7FFFFFFFu;
+// FirmwareAuthSession's and ParamSaveResult's counters are 31-bit (the codec's int32 range).
+uint32_t clamp_counter_field(uint32_t v) { return v > 0x7FFFFFFFu ? 0x7FFFFFFFu : v; }
 uint16_t clamp_10(uint32_t v) { return v > 1023u ? uint16_t{1023} : static_cast<uint16_t>(v); }
 
 // FirmwareStatus.bus_off_count is 4 bits: it saturates, so "15" reads "15 or more".
@@ -100,9 +100,8 @@ can::AuthState CanIo::auth_state() const {
 
 void CanIo::make_auth_session(can::CanFrame& frame) {
     can::FirmwareAuthSessionMsg m;
-    m.epoch = epoch_ > kCounterFieldMax ? kCounterFieldMax : epoch_;
-    const uint32_t last = auth_.last_counter();
-    m.last_counter = last > kCounterFieldMax ? kCounterFieldMax : last;
+    m.epoch = clamp_counter_field(epoch_);
+    m.last_counter = clamp_counter_field(auth_.last_counter());
     tx_.encode(m, frame);
 }
 
@@ -247,25 +246,15 @@ storage::ParamLoadReport CanIo::boot_param_store(const storage::FlashDevice& fla
                                                  const storage::ParamStoreLayout& layout) {
     param_flash_ = flash;
     param_layout_ = layout;
-    param_store_attached_ = true;
     save_result_pending_ = true;  // the boot report, in the first tick's frames
     save_outcome_ = can::ParamSaveOutcome::Report;
     Params<Q16>* loaded = new (&scratch_.params) Params<Q16>(default_params<Q16>());
     const storage::ParamLoadReport report = storage::load_params(flash, layout, *loaded);
     if (report.outcome == storage::ParamLoadOutcome::Defaults) {
-        // A committed record (marker written) that failed its CRC or validation, or a read
-        // error, is corruption; blank, torn (never committed) or foreign sectors are a board
-        // that never completed a save.
-        bool corrupt = false;
-        for (const storage::BankState& b : report.banks) {
-            corrupt = corrupt || b.record == storage::RecordStatus::BadCrc ||
-                      b.record == storage::RecordStatus::ReadError ||
-                      (b.record == storage::RecordStatus::Valid && !b.params.ok());
-        }
         // Reported (ParamSaveResult.store = Corrupt), not latched as FAULT: the defaults are
         // a validated, drivable set, and a FAULT would only stop a robot that is safe to run
         // until the operator re-saves.
-        param_state_ = corrupt ? can::ParamStoreState::Corrupt : can::ParamStoreState::Blank;
+        param_state_ = report.corrupt() ? can::ParamStoreState::Corrupt : can::ParamStoreState::Blank;
         param_sequence_ = 0;
     } else {
         param_state_ = report.outcome == storage::ParamLoadOutcome::Older ? can::ParamStoreState::Older
@@ -285,7 +274,7 @@ void CanIo::on_param_save(bool query) {
         save_outcome_ = can::ParamSaveOutcome::Report;
         return;
     }
-    if (!param_store_attached_ || step_ == nullptr) {
+    if (param_state_ == can::ParamStoreState::NoStore || step_ == nullptr) {
         save_outcome_ = can::ParamSaveOutcome::NoStore;
         return;
     }
@@ -370,7 +359,7 @@ int CanIo::make_frames(const StepOutputs<Q16>& out, uint32_t loop_time_us, can::
         m.outcome = save_outcome_;
         m.store = param_state_;
         m.unsaved = params_unsaved_;
-        m.sequence = param_sequence_ > kCounterFieldMax ? kCounterFieldMax : param_sequence_;
+        m.sequence = clamp_counter_field(param_sequence_);
         tx_.encode(m, frames[n++]);
         save_result_pending_ = false;
     }
@@ -398,7 +387,7 @@ int CanIo::make_frames(const StepOutputs<Q16>& out, uint32_t loop_time_us, can::
         a.stale = clamp_10(c.stale);
         a.no_key = clamp_10(c.no_key);
         a.untagged = clamp_10(c.untagged);
-        a.bad_tag = clamp_10(c.orphan_tag > 1023u - c.malformed_tag ? 1023u : c.orphan_tag + c.malformed_tag);
+        a.bad_tag = clamp_10(saturating_add(c.orphan_tag, c.malformed_tag));
         tx_.encode(a, frames[n++]);
     }
     if (status_due && room()) make_auth_session(frames[n++]);

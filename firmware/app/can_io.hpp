@@ -183,10 +183,10 @@ private:
     };
     ParamScratch scratch_;
 
-    // The parameter store (boot_param_store) and the ParamSaveResult waiting to be sent.
+    // The parameter store (boot_param_store; NoStore until then) and the ParamSaveResult
+    // waiting to be sent.
     storage::FlashDevice param_flash_{};
     storage::ParamStoreLayout param_layout_{};
-    bool param_store_attached_ = false;
     can::ParamStoreState param_state_ = can::ParamStoreState::NoStore;
     uint32_t param_sequence_ = 0;
     bool params_unsaved_ = false;

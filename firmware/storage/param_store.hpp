@@ -55,6 +55,18 @@ struct ParamLoadReport {
     // Both banks blank (a board never saved): defaults and the fault all the same, but the
     // app may treat a virgin board differently from a corrupted one.
     bool blank = false;
+    // A bank holds a committed record (marker written) that failed its CRC or validation, or
+    // could not be read: corruption. Blank, torn (never committed) or foreign sectors are a
+    // board that never completed a save.
+    bool corrupt() const {
+        for (const BankState& b : banks) {
+            if (b.record == RecordStatus::BadCrc || b.record == RecordStatus::ReadError ||
+                (b.record == RecordStatus::Valid && !b.params.ok())) {
+                return true;
+            }
+        }
+        return false;
+    }
 };
 
 // Loads the set in force into `out` (defaults when none is usable).
