@@ -19,10 +19,24 @@ foreach(file ${MHT_SCENARIO_FILES})
 endforeach()
 configure_file(scenario/builtin_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp @ONLY)
 
+# The built-in plant calibrations: host_sim/plant/calibrations/*.json, compiled in the same way.
+file(GLOB MHT_CALIBRATION_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plant/calibrations/*.json)
+set(MHT_BUILTIN_CALIBRATIONS "")
+foreach(file ${MHT_CALIBRATION_FILES})
+    get_filename_component(name ${file} NAME_WE)
+    file(READ ${file} text)
+    string(APPEND MHT_BUILTIN_CALIBRATIONS "    {\"${name}\", R\"mhtjson(${text})mhtjson\"},\n")
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+endforeach()
+configure_file(plant/builtin_calibrations.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_calibrations.cpp @ONLY)
+
 # Plant, sensors, scenarios, metrics and outputs: everything but the HAL and main().
 add_library(mht_sim_core STATIC
     plant/terrain.cpp
     plant/calibration.cpp
+    plant/calibration_file.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/builtin_calibrations.cpp
+    plant/hydraulic_actuator.cpp
     plant/chassis_contact.cpp
     plant/skid_steer_plant.cpp
     scenario/json_locate.cpp

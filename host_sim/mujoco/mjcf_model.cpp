@@ -175,8 +175,8 @@ void write_leg(std::ostringstream& x, const MjcfSpec& spec, int leg) {
 
 void write_actuators(std::ostringstream& x, const MjcfSpec& spec) {
     const MujocoCalibration& c = spec.calibration;
-    const double kw = c.base.wheel.stiffness_nms;
-    const double tw = c.base.wheel.torque_limit_nm;
+    const double kw = c.wheel.stiffness_nms;
+    const double tw = c.wheel.torque_limit_nm;
     x << "  <actuator>\n";
     for (int j = 0; j < kJointCount; ++j) {
         const std::string name = joint_name(j);

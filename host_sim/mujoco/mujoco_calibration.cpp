@@ -16,8 +16,8 @@ MujocoCalibration mujoco_calibration(const mht::sim::PlantCalibration& base, con
     // Straight, steady, flat: the drive only overcomes rolling resistance and droops by
     // torque / stiffness, so the no-load rate that gives the target speed is (as in
     // derive_drive_limits) v / r + rolling torque / stiffness.
-    c.base.wheel.max_rate_radps =
-        base.target_speed_mps / g.wheel_radius_m + c.contact.rolling_torque_nm / base.wheel.stiffness_nms;
+    c.wheel.max_rate_radps =
+        base.target_speed_mps / g.wheel_radius_m + c.contact.rolling_torque_nm / c.wheel.stiffness_nms;
     // Relief torque: the one drive figure the kinematic calibration cannot lend. Its
     // torque_limit_nm was solved for its own smooth skid model (mu_turn 0.5); with Coulomb
     // friction at mu, a skid-steer turn (spot or while rolling, at any rate) needs each wheel
@@ -29,7 +29,7 @@ MujocoCalibration mujoco_calibration(const mht::sim::PlantCalibration& base, con
     const double turn_torque = g.wheel_radius_m * c.contact.slide_friction * normal * x_ramp /
                                    std::hypot(x_ramp, g.half_track_m) +
                                c.contact.rolling_torque_nm;
-    c.base.wheel.torque_limit_nm = kReliefMargin * turn_torque;
+    c.wheel.torque_limit_nm = kReliefMargin * turn_torque;
     return c;
 }
 

@@ -47,6 +47,9 @@ struct LegServoParams {
 // ramp; at full opening the drive is exactly the kinematic plant's.
 struct WheelServoParams {
     double closed_stiffness_nms = 400.0;
+    double stiffness_nms = 4.0;    // droop stiffness at full opening
+    double max_rate_radps = 0.0;   // no-load rate at full opening (mujoco_calibration())
+    double torque_limit_nm = 0.0;  // relief torque (mujoco_calibration())
     // (The wheel joint's armature makes wheel + motor the calibration's inertia_kgm2.)
 };
 

@@ -11,14 +11,6 @@ namespace mht::mujoco {
 
 namespace {
 
-// Dead-banded, saturated valve opening for a voltage, in -1..1 (the kinematic plant's valve).
-double valve_opening(double volts, const mht::sim::ValveParams& p) {
-    const double magnitude = std::abs(volts);
-    if (!(magnitude > p.dead_band_v)) return 0.0;  // also catches NaN
-    const double open = std::min(1.0, (magnitude - p.dead_band_v) / (p.full_scale_v - p.dead_band_v));
-    return volts < 0.0 ? -open : open;
-}
-
 bool is_wheel(size_t joint) { return joint % kJointsPerLeg == static_cast<size_t>(JointKind::Wheel); }
 
 const char* const kThighNames[kLegCount] = {"FL_thigh", "FR_thigh", "RL_thigh", "RR_thigh"};
@@ -101,14 +93,14 @@ void MujocoPlant::step_once(double h) {
     m->opt.timestep = h;
     for (size_t j = 0; j < static_cast<size_t>(kJointCount); ++j) {
         const bool wheel = is_wheel(j);
-        const mht::sim::ValveParams& vp = wheel ? base.wheel.valve : base.leg.valve;
-        const double alpha = 1.0 - std::exp(-h / vp.lag_s);
-        valve_[j] += alpha * (valve_opening(volts_[j], vp) - valve_[j]);
+        const mht::sim::ValveParams& vp = wheel ? base.wheel.hydraulic.valve : base.leg.hydraulic.valve;
+        const double alpha = 1.0 - std::exp(-h * 2.0 * M_PI * vp.bandwidth_hz);
+        valve_[j] += alpha * (mht::sim::valve_command(volts_[j], vp) - valve_[j]);
         if (!wheel) {
             // The cylinder's position integrates the flow; it stops at the joint's range and
             // cannot run ahead of the joint by more than the relief deflection.
             const LegServoParams& ls = calibration_.leg;
-            const double rate = valve_[j] * base.leg.max_rate_radps;
+            const double rate = valve_[j] * base.leg.hydraulic.no_load_rate_radps;
             const double q = d->qpos[qpos_adr_[j]];
             const double slack = ls.torque_limit_nm / ls.kp_nm_per_rad;
             const bool hip = j % kJointsPerLeg == static_cast<size_t>(JointKind::Hip);
@@ -119,11 +111,11 @@ void MujocoPlant::step_once(double h) {
             continue;
         }
         // The valve's flow-pressure coefficient scales with its opening (mujoco_calibration.hpp).
-        const double k = std::min(base.wheel.stiffness_nms / std::max(std::abs(valve_[j]), 1e-12),
+        const double k = std::min(calibration_.wheel.stiffness_nms / std::max(std::abs(valve_[j]), 1e-12),
                                   calibration_.wheel.closed_stiffness_nms);
         m->actuator_gainprm[j * mjNGAIN + 0] = k;
         m->actuator_biasprm[j * mjNBIAS + 2] = -k;
-        d->ctrl[j] = valve_[j] * base.wheel.max_rate_radps;
+        d->ctrl[j] = valve_[j] * calibration_.wheel.max_rate_radps;
     }
     try {
         mj_step(m, d);

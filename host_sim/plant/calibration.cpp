@@ -3,94 +3,78 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "host_sim/plant/calibration_file.hpp"
+#include "host_sim/plant/hydraulic_actuator.hpp"
+#include "host_sim/scenario/input_error.hpp"
+
 namespace mht::sim {
 
 namespace {
-
 constexpr double kGravity = 9.81;
-
-// Shared by both calibrations: the robot's hydraulics and legs are the same machine.
-LegActuatorParams leg_actuators() {
-    LegActuatorParams p{};
-    p.valve = {12.0, 0.3, 0.04};  // the firmware clamps to +-12 V
-    p.max_rate_radps = 1.0;
-    p.hip_min_rad = -100.0 * kDegToRad;
-    p.hip_max_rad = 100.0 * kDegToRad;
-    p.knee_min_rad = -170.0 * kDegToRad;
-    p.knee_max_rad = -5.0 * kDegToRad;
-    return p;
-}
-
 }  // namespace
 
 void derive_drive_limits(PlantCalibration& cal, const RobotGeometry& g) {
     const GroundParams& gp = cal.ground;
+    HydraulicParams& h = cal.wheel.hydraulic;
     const double normal = cal.mass_kg * kGravity / 4.0;  // equal load on the four wheels
     const double r = g.wheel_radius_m;
     const double c = g.half_track_m;
     const double half_sep = 0.5 * kSteeringPosture.wheel_separation_m;
 
-    // Straight, steady, flat: the chassis needs no traction, the drive only overcomes the
-    // rolling resistance and droops by torque / stiffness.
+    // Straight, steady, flat, full opening: the chassis needs no traction; the motor only
+    // overcomes the rolling resistance, which costs it a little flow (orifice law).
     const double v = cal.target_speed_mps;
     const double rolling_torque = r * gp.rolling_coeff * normal * smooth_sign(v / gp.rolling_scale_mps);
-    cal.wheel.max_rate_radps = v / r + rolling_torque / cal.wheel.stiffness_nms;
 
-    // Turning in place, steady: the four traction forces' moment balances the turning
-    // resistance; the drives sit on their torque limit (the valve asks for far more rate).
+    // Turning in place, steady, full opposite openings: the four traction forces' moment
+    // balances the turning resistance, and the motors turn at the surface speed plus slip.
     const double w = cal.target_turn_rate_radps;
-    const double resist = 4.0 * gp.mu_turn * normal * half_sep *
-                          smooth_sign(w * half_sep / gp.turn_slide_scale_mps);
+    const double resist = 4.0 * gp.mu_turn * normal * half_sep * smooth_sign(w * half_sep / gp.turn_slide_scale_mps);
     const double traction = resist / (4.0 * c);
     if (traction >= gp.mu_long * normal)
         throw std::logic_error("calibration " + cal.name + ": turning needs more than mu N");
-    const double slip = gp.long_slip_scale_mps * smooth_sign_inverse(traction / (gp.mu_long * normal));
+    // Steady sliding: traction = mu N g(slip) (tyre_traction.hpp); below the static share the
+    // tread holds without sliding.
+    const double share = traction / (gp.mu_long * normal);
+    const double sliding = (share - gp.static_share) / (1.0 - gp.static_share);
+    const double slip = sliding > 0.0 ? gp.long_slip_scale_mps * smooth_sign_inverse(sliding) : 0.0;
     const double surface_speed = c * w + slip;
-    cal.wheel.torque_limit_nm =
+    const double turn_torque =
         r * traction + r * gp.rolling_coeff * normal * smooth_sign(surface_speed / gp.rolling_scale_mps);
-    // The torque limit must be what binds, not the droop: the valve's rate demand, less the
-    // wheel's actual rate, times the stiffness must exceed it.
-    const double demand =
-        cal.wheel.stiffness_nms * (cal.wheel.max_rate_radps - surface_speed / r);
-    if (demand <= cal.wheel.torque_limit_nm)
-        throw std::logic_error("calibration " + cal.name + ": turn rate set by droop, not torque");
-}
 
-PlantCalibration physical_calibration() {
-    PlantCalibration c{};
-    c.name = "physical";
-    c.mass_kg = kDefaultGeometry.mass_kg;
-    c.yaw_inertia_kgm2 = 3.5;
-    // Rubber tyres on a lab floor: firm traction, moderate skid friction that saturates at a
-    // few cm/s of lateral sliding.
-    c.ground = {0.8, 0.05, 0.5, 0.05, 0.02, 0.01};
-    c.wheel.valve = {12.0, 0.3, 0.03};
-    c.wheel.inertia_kgm2 = 0.05;
-    c.wheel.stiffness_nms = 4.0;
-    c.leg = leg_actuators();
-    c.target_speed_mps = kPhysicalEnvelope.max_speed_mps;
-    c.target_turn_rate_radps = kPhysicalEnvelope.max_turn_rate_radps;
-    derive_drive_limits(c, kDefaultGeometry);
-    return c;
-}
-
-PlantCalibration lms_calibration() {
-    PlantCalibration c = physical_calibration();
-    c.name = "lms";
-    // The LMS model: faster drives, and a contact model with much more resistance to
-    // skidding: grippier lateral friction and soft longitudinal traction, so a turn needs a
-    // lot of wheel slip (small-signal: the robot turns at ~1/4.5 of the kinematic rate).
-    c.ground = {1.0, 0.3, 0.9, 0.05, 0.02, 0.01};
-    c.target_speed_mps = kLmsEnvelope.max_speed_mps;
-    c.target_turn_rate_radps = kLmsEnvelope.max_turn_rate_radps;
-    derive_drive_limits(c, kDefaultGeometry);
-    return c;
+    // Two equations in w_0 and tau_stall:
+    //   v / r         = w_0 sqrt(1 - p_roll) - w_leak p_roll,  p_roll = rolling_torque / tau_stall
+    //   surface / r   = w_0 sqrt(1 - p_turn) - w_leak p_turn,  p_turn = turn_torque / tau_stall
+    // Fixed point on tau_stall (p_roll is small, so it converges in a few rounds).
+    h.stall_torque_nm = 1.5 * turn_torque;
+    for (int i = 0; i < 50; ++i) {
+        const double p_roll = rolling_torque / h.stall_torque_nm;
+        h.no_load_rate_radps = (v / r + h.leak_rate_radps * p_roll) / std::sqrt(1.0 - p_roll);
+        const double p_turn = hydraulic_pressure_for_rate(h, 1.0, surface_speed / r);
+        if (!(p_turn > 0.0 && p_turn < 1.0))
+            throw std::logic_error("calibration " + cal.name + ": the turn target needs no load or more than stall");
+        const double next = turn_torque / p_turn;
+        if (std::abs(next - h.stall_torque_nm) < 1e-12 * next) break;
+        h.stall_torque_nm = next;
+    }
 }
 
 std::optional<PlantCalibration> calibration_by_name(const std::string& name) {
-    if (name == "physical") return physical_calibration();
-    if (name == "lms") return lms_calibration();
+    for (const BuiltinCalibration& b : builtin_calibrations())
+        if (name == b.name) return parse_calibration(b.text, std::string("host_sim/plant/calibrations/") + b.name + ".json");
+    const bool file = name.find('/') != std::string::npos ||
+                      (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0);
+    if (file) return load_calibration_file(name);
     return std::nullopt;
 }
+
+std::vector<std::string> builtin_calibration_names() {
+    std::vector<std::string> names;
+    for (const BuiltinCalibration& b : builtin_calibrations()) names.emplace_back(b.name);
+    return names;
+}
+
+PlantCalibration physical_calibration() { return *calibration_by_name("physical"); }
+PlantCalibration lms_calibration() { return *calibration_by_name("lms"); }
 
 }  // namespace mht::sim

@@ -1,57 +1,57 @@
-// Plant calibrations: the physical parameters of the skid-steer and hydraulic model.
+// Plant calibrations: the physical parameters of the hydraulic twin.
 //
-// Two calibrations reproduce the paper's open-loop figures in the steering posture (full
-// command straight ahead, and full opposite commands turning in place):
-//   physical  0.44 m/s, 18 deg/s (the robot in the lab)
-//   lms       1.40 m/s, 22 deg/s (the LMS Virtual.Lab model: high skid resistance)
-// The ground, turning-resistance and drive-stiffness constants are chosen; the wheel drive's
-// no-load rate and its torque limit are then solved from the two targets by
-// derive_drive_limits() from the model's steady-state equations, so the targets are met by
-// construction and tests/unit/plant_calibration_test.cpp checks them by simulation.
+// One file per calibration (host_sim/plant/calibrations/NAME.json, compiled in; any other
+// FILE.json by path), each parameter with its meaning, unit, plausible bounds and source
+// (calibration_file.hpp reads them and refuses a value outside its bounds). Two calibrations:
+//   physical  the robot in the lab: 0.44 m/s, 18 deg/s open loop in the steering posture
+//   lms       the paper's LMS Virtual.Lab model: 1.40 m/s, 22 deg/s, high skid resistance
+// The wheel motors' no-load rate and stall torque are not in the file: derive_drive_limits()
+// solves them from the open-loop targets with the model's own steady-state equations, so the
+// targets hold by construction (tests/unit/plant_calibration_test.cpp checks by simulation).
 #pragma once
 
 #include <cmath>
+#include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "firmware/robot/robot_model.hpp"
+#include "host_sim/plant/hydraulic_actuator.hpp"
 
 namespace mht::sim {
 
-// Voltage -> flow valve of a hydraulic actuator: dead-band, linear, saturated at full scale,
-// with a first-order lag on the resulting rate.
-struct ValveParams {
-    double full_scale_v;  // |V| at which the valve is fully open
-    double dead_band_v;   // |V| below which nothing flows
-    double lag_s;         // time constant of the rate response
-};
-
 struct LegActuatorParams {
-    ValveParams valve;
-    double max_rate_radps;  // joint rate at full valve
+    HydraulicParams hydraulic;  // hips and knees: the same cylinders
     double hip_min_rad, hip_max_rad;
     double knee_min_rad, knee_max_rad;
 };
 
-// Hydraulic wheel motor: the valve sets a rate target, the motor tracks it with a finite
-// stiffness (speed droops under load) and a torque limit (relief pressure).
+// Hydraulic wheel motor: the valve meters the flow, the motor turns at the flow's rate less
+// the load's effect (hydraulic_actuator.hpp); the wheel has inertia and meets the ground.
 struct WheelDriveParams {
-    ValveParams valve;
-    double inertia_kgm2;         // wheel + motor, about its axle
-    double stiffness_nms;        // torque per rad/s of rate error
-    double max_rate_radps;       // no-load rate at full valve (derived)
-    double torque_limit_nm;      // relief-valve torque (derived)
+    HydraulicParams hydraulic;  // no_load_rate_radps and stall_torque_nm derived
+    double inertia_kgm2;        // wheel + motor, about its axle
 };
 
 // Wheel-ground contact (after Kozłowski & Pazderski 2004, Yu et al. 2010; see
 // skid_steer_plant.hpp for the equations).
 struct GroundParams {
     double mu_long;               // longitudinal friction coefficient
-    double long_slip_scale_mps;   // slip speed at which traction reaches 71% of mu N
+    double long_slip_scale_mps;   // slip speed at which sliding traction gains 71% of the rest
+    double static_share;          // share of mu N the tread holds without sliding
+    double tread_stiffness_per_m; // LuGre sigma0: tread force per N of load per m deflected
+    double tread_damping_s_per_m; // LuGre sigma1: per N of load per m/s of deflection rate
     double mu_turn;               // lateral (skid) friction coefficient
     double turn_slide_scale_mps;  // lateral sliding speed at which skid friction is 71%
     double rolling_coeff;         // rolling resistance / normal load
     double rolling_scale_mps;     // smoothing of the rolling resistance's sign
+};
+
+// One entry of a calibration file, as read (for reports and the fit tool).
+struct CalibrationEntry {
+    std::string name, unit, meaning, source;
+    double value, min, max;
 };
 
 struct PlantCalibration {
@@ -64,6 +64,15 @@ struct PlantCalibration {
     // The open-loop targets the wheel drive is solved for.
     double target_speed_mps;
     double target_turn_rate_radps;
+    // Yaw the posture set-up leaves the robot with (the LMS model turned 3 deg while it
+    // reconfigured, paper section IV.B); 0 on the robot. Applied over the set-up.
+    double setup_yaw_rad = 0.0;
+    // The controller conditions of this calibration's reference run, written to the firmware
+    // as parameters before the run (the LMS simulation ran without dead-zones at its own
+    // limits): parameter name -> value.
+    std::map<std::string, double> controller_conditions;
+    std::vector<CalibrationEntry> entries;  // the file as read
+    std::string source_file;
 };
 
 // The smooth Coulomb sign used by the contact model: x / sqrt(1 + x^2) (slope 1 at 0, -> +-1;
@@ -71,12 +80,14 @@ struct PlantCalibration {
 inline double smooth_sign(double x) { return x / std::sqrt(1.0 + x * x); }
 inline double smooth_sign_inverse(double y) { return y / std::sqrt(1.0 - y * y); }
 
-// Solves wheel.max_rate_radps and wheel.torque_limit_nm from the targets (steering posture).
+// Solves the wheel motors' no-load rate and stall torque from the targets (steering posture).
 void derive_drive_limits(PlantCalibration& cal, const RobotGeometry& geometry);
 
 PlantCalibration physical_calibration();
 PlantCalibration lms_calibration();
-// "physical" or "lms"; nullopt for any other name.
+// "physical", "lms" (built in) or a calibration FILE.json; nullopt for an unknown name.
+// A bad file throws InputError (file, line, field).
 std::optional<PlantCalibration> calibration_by_name(const std::string& name);
+std::vector<std::string> builtin_calibration_names();
 
 }  // namespace mht::sim

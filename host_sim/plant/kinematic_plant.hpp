@@ -22,6 +22,7 @@ public:
     double posture_height_m() const override { return plant_.posture_height_m(); }
     double wheel_separation_m() const override { return plant_.wheel_separation_m(); }
     ImuTruth imu_truth() const override { return plant_.imu_truth(); }
+    void set_yaw_drift(double radps) override { plant_.set_yaw_drift(radps); }
     bool jam_joint(int joint) override {
         plant_.jam_joint(joint);
         return true;

@@ -34,6 +34,10 @@ public:
     // Where the leader is, for plants that show it (MuJoCo's mocap body); others ignore it.
     virtual void set_leader_position(double /*x_m*/, double /*y_m*/) {}
 
+    // A prescribed yaw rate on top of the dynamics (the LMS model's set-up rotation,
+    // PlantCalibration::setup_yaw_rad); plants that cannot impose one ignore it.
+    virtual void set_yaw_drift(double /*radps*/) {}
+
     // Fault injection (stuck-joint, host_sim/faults/): joint j jams from now on, its rate 0 and
     // its angle frozen whatever the voltage. Returns false if this plant cannot jam a joint
     // (the default; the programs refuse stuck-joint for such a plant before the run).

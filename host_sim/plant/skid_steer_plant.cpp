@@ -5,20 +5,14 @@
 #include <utility>
 
 #include "host_sim/plant/leg_kinematics.hpp"
+#include "host_sim/plant/tyre_traction.hpp"
+#include "host_sim/plant/wheel_drive_step.hpp"
 
 namespace mht::sim {
 
 namespace {
 
 constexpr double kGravity = 9.81;
-
-// Dead-banded, saturated valve opening for a voltage, in -1..1.
-double valve_opening(double volts, const ValveParams& p) {
-    const double magnitude = std::abs(volts);
-    if (!(magnitude > p.dead_band_v)) return 0.0;  // also catches NaN
-    const double open = std::min(1.0, (magnitude - p.dead_band_v) / (p.full_scale_v - p.dead_band_v));
-    return volts < 0.0 ? -open : open;
-}
 
 double lateral_offset(int leg) { return is_left(static_cast<Leg>(leg)) ? 1.0 : -1.0; }
 
@@ -78,7 +72,7 @@ ImuTruth SkidSteerPlant::imu_truth() const {
     const PlantState& s = state_;
     const double cr = std::cos(s.attitude.roll_rad), sr = std::sin(s.attitude.roll_rad);
     const double cp = std::cos(s.attitude.pitch_rad), sp = std::sin(s.attitude.pitch_rad);
-    const double yaw_rate = s.omega_radps;
+    const double yaw_rate = s.omega_radps + yaw_drift_radps_;
     ImuTruth t{};
     // ZYX Euler rates -> body rates.
     t.gyro_radps = {s.roll_rate_radps - yaw_rate * sp,
@@ -112,58 +106,71 @@ void SkidSteerPlant::substep(double dt) {
     PlantState& s = state_;
     const PlantCalibration& cal = calibration_;
     const GroundParams& gp = cal.ground;
-    const double r = geometry_.wheel_radius_m;
-    // The lag's discrete factor depends only on dt: recompute only when dt changes.
-    if (dt != alpha_dt_) {
-        alpha_dt_ = dt;
-        alpha_leg_ = 1.0 - std::exp(-dt / cal.leg.valve.lag_s);
-        alpha_wheel_ = 1.0 - std::exp(-dt / cal.wheel.valve.lag_s);
-    }
+    const RobotGeometry& g = geometry_;
+    const double r = g.wheel_radius_m;
     for (size_t j = 0; j < static_cast<size_t>(kJointCount); ++j) {
         const bool wheel = j % 3 == 2;
-        const ValveParams& vp = wheel ? cal.wheel.valve : cal.leg.valve;
-        s.valve[j] += (wheel ? alpha_wheel_ : alpha_leg_) * (valve_opening(volts_[j], vp) - s.valve[j]);
+        s.valve[j] = spools_[j].advance(volts_[j], wheel ? cal.wheel.hydraulic.valve : cal.leg.hydraulic.valve, dt);
     }
 
     double force_x = 0.0, moment_z = 0.0;
     for (int leg = 0; leg < kLegCount; ++leg) {
         const size_t hip = static_cast<size_t>(3 * leg), knee = hip + 1, wj = hip + 2;
         const size_t li = static_cast<size_t>(leg);
-        // Hip and knee: rate from the valve, stopped at the joint limits.
+        // The leg's sines and cosines are taken once per advance(): legs turn < 0.01 rad in a
+        // control period.
+        const double s1 = leg_trig_[li][0], c1 = leg_trig_[li][1];
+        const double s12 = leg_trig_[li][2], c12 = leg_trig_[li][3];
+        const double cos_a = slope_cos_[li], sin_a = slope_sin_[li];
+        const double normal = cal.mass_kg * kGravity * 0.25 * cos_a;
+
+        // Hip and knee: the contact force of the last substep loads them. Its torque about
+        // each joint is f . d(rim point)/d(q) (the wheel turns with the shank while its motor
+        // holds it); the cylinder must deliver the opposite.
+        const double f_x = s.traction_n[li] * cos_a - normal * sin_a;
+        const double f_z = s.traction_n[li] * sin_a + normal * cos_a;
+        const double load[2] = {f_x * (g.thigh_m * c1 + g.shank_m * c12 + r) + f_z * (g.thigh_m * s1 + g.shank_m * s12),
+                                f_x * (g.shank_m * c12 + r) + f_z * g.shank_m * s12};
         const double lo[2] = {cal.leg.hip_min_rad, cal.leg.knee_min_rad};
         const double hi[2] = {cal.leg.hip_max_rad, cal.leg.knee_max_rad};
         for (size_t k = 0; k < 2; ++k) {
             const size_t j = hip + k;
-            const double rate = jammed_[j] ? 0.0 : s.valve[j] * cal.leg.max_rate_radps;
+            s.pressure[j] = std::clamp(-load[k] / cal.leg.hydraulic.stall_torque_nm, -1.0, 1.0);
+            const double rate = jammed_[j] ? 0.0 : hydraulic_rate(cal.leg.hydraulic, s.valve[j], s.pressure[j]);
             const double next = std::clamp(s.q[j] + rate * dt, lo[k], hi[k]);
             s.qdot[j] = (next - s.q[j]) / dt;
             s.q[j] = next;
         }
-        // Wheel centre (chassis frame) and its velocity from the legs. The leg's sines and
-        // cosines are taken once per advance(): legs turn < 0.01 rad in a control period.
-        const double s1 = leg_trig_[li][0], c1 = leg_trig_[li][1];
-        const double s12 = leg_trig_[li][2], c12 = leg_trig_[li][3];
-        const double wheel_x = (is_front(static_cast<Leg>(leg)) ? geometry_.hip_x_m : -geometry_.hip_x_m) +
-                               geometry_.thigh_m * s1 + geometry_.shank_m * s12;
-        const double leg_rate_x = geometry_.thigh_m * c1 * s.qdot[hip] +
-                                  geometry_.shank_m * c12 * (s.qdot[hip] + s.qdot[knee]);
+        // Wheel centre (chassis frame) and its velocity from the legs.
+        const double wheel_x = (is_front(static_cast<Leg>(leg)) ? g.hip_x_m : -g.hip_x_m) + g.thigh_m * s1 + g.shank_m * s12;
+        const double leg_rate_x = g.thigh_m * c1 * s.qdot[hip] + g.shank_m * c12 * (s.qdot[hip] + s.qdot[knee]);
 
-        // Wheel on the ground.
-        const double cos_a = slope_cos_[li], sin_a = slope_sin_[li];
-        const double normal = cal.mass_kg * kGravity * 0.25 * cos_a;
-        const double y_i = lateral_offset(leg) * geometry_.hip_y_m;
-        const double spin = s.pitch_rate_radps + s.qdot[wj] - s.qdot[hip] - s.qdot[knee];
-        const double centre_speed = s.v_mps - s.omega_radps * y_i + leg_rate_x;
-        const double slip = r * spin - centre_speed / cos_a;
-        const double traction = gp.mu_long * normal * smooth_sign(slip / gp.long_slip_scale_mps);
-        const double rate_target = s.valve[wj] * cal.wheel.max_rate_radps;
-        const double torque = std::clamp(cal.wheel.stiffness_nms * (rate_target - s.qdot[wj]),
-                                         -cal.wheel.torque_limit_nm, cal.wheel.torque_limit_nm);
-        const double rolling = r * gp.rolling_coeff * normal * smooth_sign(r * spin / gp.rolling_scale_mps);
-        s.qdot[wj] = jammed_[wj] ? 0.0 : s.qdot[wj] + dt * (torque - r * traction - rolling) / cal.wheel.inertia_kgm2;
+        // Wheel on the ground: the drive and the contact solved together.
+        const double y_i = lateral_offset(leg) * g.hip_y_m;
+        const double carried_spin = s.pitch_rate_radps - s.qdot[hip] - s.qdot[knee];
+        const double centre_speed = (s.v_mps - s.omega_radps * y_i + leg_rate_x) / cos_a;
+        auto tread_at = [&](double wheel_rate) {
+            return step_tread(gp, normal, s.tread_deflection_m[li], r * (carried_spin + wheel_rate) - centre_speed, dt);
+        };
+        auto traction_at = [&](double wheel_rate) { return tread_at(wheel_rate).force_n; };
+        auto rolling_at = [&](double wheel_rate) {
+            return r * gp.rolling_coeff * normal * smooth_sign(r * (carried_spin + wheel_rate) / gp.rolling_scale_mps);
+        };
+        if (jammed_[wj]) {
+            s.qdot[wj] = 0.0;
+            s.pressure[wj] = 0.0;
+        } else {
+            const WheelDriveStep w = step_wheel_drive(cal.wheel.hydraulic, s.valve[wj], s.qdot[wj], cal.wheel.inertia_kgm2, dt,
+                                                      [&](double rate) { return r * traction_at(rate) + rolling_at(rate); });
+            s.qdot[wj] = w.rate_radps;
+            s.pressure[wj] = w.pressure;
+        }
+        const TreadStep tread = tread_at(s.qdot[wj]);
+        const double traction = tread.force_n;
+        s.tread_deflection_m[li] = tread.deflection_m;
         s.q[wj] += s.qdot[wj] * dt;
         s.traction_n[li] = traction;
-        s.drive_torque_nm[li] = torque;
+        s.drive_torque_nm[li] = s.pressure[wj] * cal.wheel.hydraulic.stall_torque_nm;
 
         force_x += traction * cos_a - normal * sin_a;
         const double lever = std::abs(wheel_x);
@@ -176,7 +183,7 @@ void SkidSteerPlant::substep(double dt) {
     s.omega_radps += dt * moment_z / cal.yaw_inertia_kgm2;
     s.x_m += dt * s.v_mps * heading_cos_;
     s.y_m += dt * s.v_mps * heading_sin_;
-    s.heading_rad += dt * s.omega_radps;
+    s.heading_rad += dt * (s.omega_radps + yaw_drift_radps_);
     if (std::abs(s.heading_rad) > M_PI) s.heading_rad = std::remainder(s.heading_rad, 2.0 * M_PI);
     heading_cos_ = std::cos(s.heading_rad);
     heading_sin_ = std::sin(s.heading_rad);

@@ -15,13 +15,19 @@
 //     so the moment grows with the wheel separation (|x_i| = separation / 2); S(x) =
 //     x / sqrt(1 + x^2) is the smooth Coulomb sign (Yu et al.'s shear-deformation model makes
 //     friction grow continuously with slide speed at small speeds);
-//   * traction: F_i = mu_long N_i S(s_i / v_slip), s_i = r_w spin_i - v_i / cos(a_i) the
-//     longitudinal slip speed, v_i = v - omega y_i + (leg-driven wheel-centre speed);
-//   * wheel drives: J_w d(qdot_w)/dt = tau_i - r_w F_i - tau_roll, with the hydraulic motor's
-//     tau_i = clamp(K_d (qdot_valve - qdot_w), +-tau_max) and rolling resistance
-//     tau_roll = r_w mu_roll N_i S(r_w spin_i / v_roll);
-//   * hips and knees: joint rate = full-scale rate x valve opening, the valve opening a
-//     first-order lag of the dead-banded, saturated voltage; joint limits stop the joint;
+//   * traction: F_i from a LuGre tread (tyre_traction.hpp) driven by s_i = r_w spin_i -
+//     v_i / cos(a_i), the longitudinal slip speed; sliding at mu_long N_i g(s_i), holding
+//     without sliding below a static share of it, v_i = v - omega y_i + (leg-driven wheel-centre speed);
+//   * joints (hydraulic_actuator.hpp): each joint's valve spool lags its dead-banded,
+//     saturated voltage; the flow through it, less the load pressure's effect (orifice law)
+//     and the actuator's leakage, is the joint rate. The load on a hip or knee is the torque
+//     its wheel's contact force (N_i along the normal, F_i along the ground) exerts about it
+//     (virtual work through the rim point's velocity); joint limits stop the joint;
+//   * wheel drives: J_w d(qdot_w)/dt = tau_i - r_w F_i - tau_roll, tau_roll =
+//     r_w mu_roll N_i S(r_w spin_i / v_roll), with the motor's torque tau_i = p_i tau_stall at
+//     the load pressure p_i at which the valve's flow turns the wheel at qdot_w. Solved
+//     implicitly per substep (a closed valve is a very stiff brake: it holds the wheel against
+//     the slope and lets it creep at the leakage rate);
 //   * height, pitch and roll: chassis_contact.hpp's four-contact fit, every advance().
 // Semi-implicit Euler at a fixed substep (1 kHz by default; the fastest mode, wheel slip
 // against the chassis, has a time constant of ~2 ms).
@@ -49,9 +55,11 @@ struct PlantState {
     double pitch_rate_radps = 0.0, roll_rate_radps = 0.0, height_rate_mps = 0.0;
     JointArray q{};      // joint angles (wheel: relative to its shank, unwrapped)
     JointArray qdot{};   // joint rates
-    JointArray valve{};  // lagged valve openings, -1..1
+    JointArray valve{};     // spool openings, -1..1
+    JointArray pressure{};  // load pressure over supply pressure, -1..1 (torque / stall torque)
     std::array<double, kLegCount> wheel_slope_rad{};
     std::array<double, kLegCount> traction_n{};
+    std::array<double, kLegCount> tread_deflection_m{};  // LuGre z (tyre_traction.hpp)
     std::array<double, kLegCount> drive_torque_nm{};
 };
 
@@ -73,6 +81,9 @@ public:
     void jam_joint(int joint) {
         if (joint >= 0 && joint < kJointCount) jammed_[static_cast<size_t>(joint)] = true;
     }
+    // A prescribed yaw rate on top of the dynamics (the LMS reference model's set-up rotation,
+    // calibration.hpp's setup_yaw_rad); 0 = none.
+    void set_yaw_drift(double radps) { yaw_drift_radps_ = radps; }
     // Integrates dt seconds (split into substeps), then refits the chassis on the terrain.
     void advance(double dt_s);
 
@@ -100,12 +111,13 @@ private:
     PlantState state_;
     JointArray volts_{};
     std::array<bool, kJointCount> jammed_{};
+    std::array<ValveSpool, kJointCount> spools_{};
     // Cached per refit / per substep: trigonometry the substep would otherwise repeat.
     std::array<double, kLegCount> slope_cos_{1.0, 1.0, 1.0, 1.0};
     std::array<double, kLegCount> slope_sin_{};
     double heading_cos_ = 1.0, heading_sin_ = 0.0;
     std::array<std::array<double, 4>, kLegCount> leg_trig_{};  // sin, cos of hip and hip+knee
-    double alpha_dt_ = -1.0, alpha_leg_ = 0.0, alpha_wheel_ = 0.0;
+    double yaw_drift_radps_ = 0.0;
 };
 
 }  // namespace mht::sim

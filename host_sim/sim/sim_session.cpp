@@ -74,6 +74,8 @@ void SimSession::advance_tick() {
             jammed_[k] = true;
         }
     }
+    // The calibration's set-up rotation (the LMS model's), spread over the set-up.
+    plant_->set_yaw_drift(t < setup && setup > 0.0 ? config_.calibration.setup_yaw_rad / setup : 0.0);
     const LeaderPose leader = config_.scenario.leader.at(t - setup);
     plant_->set_leader_position(leader.x_m, leader.y_m);
     // Split the period at camera captures, so each frame sees the geometry of its instant.

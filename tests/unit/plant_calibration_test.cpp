@@ -44,7 +44,10 @@ TEST(PlantCalibration, PhysicalOpenLoopFiguresInSteeringPosture) {
     EXPECT_NEAR(straight.v_mps, 0.44, 0.044);
     EXPECT_NEAR(straight.omega_dps, 0.0, 1e-6);
     EXPECT_NEAR(turn.omega_dps, 18.0, 1.8);
-    EXPECT_NEAR(turn.v_mps, 0.0, 1e-6);
+    // Turning in place does not translate the robot. Not exactly 0: the closed hip and knee
+    // valves leak under load (front and rear legs are not mirror images), moving the wheel
+    // centres by a fraction of a mm/s; the creep requirement (<= 1 mm/s) bounds it.
+    EXPECT_NEAR(turn.v_mps, 0.0, 1e-3);
     std::printf("physical open loop: %.4f m/s, %.3f deg/s\n", straight.v_mps, turn.omega_dps);
 }
 
