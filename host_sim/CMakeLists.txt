@@ -46,6 +46,7 @@ add_library(mht_sim_core STATIC
     ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp
     sim/sim_session.cpp
     sim/metrics.cpp
+    sim/param_overrides.cpp
     sim/run_outputs.cpp
     faults/fault_spec_parser.cpp
     faults/fault_plan.cpp

@@ -34,6 +34,7 @@ struct RunOptions {
     uint64_t seed = 1;
     std::optional<double> duration_s;
     std::vector<std::string> faults;
+    std::string params;
     std::string out;
 };
 
@@ -45,7 +46,10 @@ inline void add_run_options(CLI::App& app, RunOptions& o, const std::string& out
     app.add_option("--range", o.range_m, "formation setpoint r_d, m");
     app.add_option("--bearing", o.bearing_deg, "formation setpoint gamma_d, deg");
     app.add_option("--plant", o.plant, "kinematic|mujoco")->check(CLI::IsMember({"kinematic", "mujoco"}));
-    app.add_option("--calibration", o.calibration, "physical|lms")->check(CLI::IsMember({"physical", "lms"}));
+    app.add_option("--calibration", o.calibration,
+                   "plant calibration: physical | lms (built in) | FILE.json (host_sim/plant/calibrations/ shows the format)");
+    app.add_option("--params", o.params,
+                   "firmware parameter FILE.json, {\"name\": value, ...} (names as mht_ctl param list), written before the run");
     app.add_option("--controller", o.controller, "paper|enhanced")->check(CLI::IsMember({"paper", "enhanced"}));
     app.add_option("--sensor", o.sensor,
                    "leader sensor: model (range/bearing noise model) | vision (synthetic camera, tracker, pan-tilt)")
@@ -83,7 +87,7 @@ inline std::optional<SimConfig> build_run_config(const RunOptions& o, std::strin
     if (!o.out.empty() && std::filesystem::exists(o.out) && !std::filesystem::is_directory(o.out))
         return fail("--out " + o.out + ": exists and is not a directory");
     const std::optional<PlantCalibration> calibration = calibration_by_name(o.calibration);
-    if (!calibration) return fail("--calibration " + o.calibration + ": expected physical or lms");
+    if (!calibration) return fail("--calibration " + o.calibration + ": expected physical, lms or a FILE.json");
 
     Scenario scenario = looks_like_scenario_file(o.scenario) ? load_scenario_file(o.scenario)
                                                              : load_builtin_scenario(o.scenario);
@@ -108,6 +112,11 @@ inline std::optional<SimConfig> build_run_config(const RunOptions& o, std::strin
         config.make_leader_sensor = vision::vision_leader_sensor_factory(*size);
     }
     config.faults = std::move(faults);
+    config.param_writes = resolve_param_writes(calibration->controller_conditions, calibration->source_file);
+    if (!o.params.empty()) {
+        const ParamWrites extra = resolve_param_writes(load_param_file(o.params), o.params);
+        config.param_writes.insert(config.param_writes.end(), extra.begin(), extra.end());
+    }
     return config;
 }
 
@@ -131,7 +140,8 @@ inline nlohmann::json run_info_json(const RunOptions& o, const Scenario& scenari
             {"duration_s", scenario.duration_s},   {"range_d_m", scenario.range_d_m},
             {"bearing_d_deg", scenario.bearing_d_rad * 180.0 / M_PI},
             {"turn_override", scenario.turn_override},
-            {"leader", o.leader_csv.empty() ? "scenario" : o.leader_csv}};
+            {"leader", o.leader_csv.empty() ? "scenario" : o.leader_csv},
+            {"params", o.params.empty() ? nlohmann::json() : nlohmann::json(o.params)}};
 }
 
 }  // namespace mht::sim

@@ -17,6 +17,7 @@ InProcessBus::InProcessBus(sim::SimSession& session, ControlStep<Q16>* step)
     firmware_.set_auth_key(kDevelopmentKey, kInProcessEpoch);
     plant_.set_command_key(kDevelopmentKey);
     plant_.set_auth_session(kInProcessEpoch, 0);
+    for (const auto& [id, value] : session.config().param_writes) plant_.queue_param_write(id, value);
 }
 
 void InProcessBus::read_inputs(StepInputs<Q16>& in) {

@@ -97,6 +97,7 @@ int run(const Options& o) {
         return bad_input(std::string("--key ") + e.what());
     }
     node.set_operator_last(!lockstep);
+    for (const auto& [id, value] : config.param_writes) node.queue_param_write(id, value);
     const auto start = Clock::now();
     auto wall_s = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
     auto log_time = [&] { return lockstep ? session.session_time_s() : wall_s(); };

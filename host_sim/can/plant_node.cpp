@@ -23,7 +23,7 @@ PlantNode::PlantNode(int heartbeat_ticks) : heartbeat_ticks_(std::max(1, heartbe
 int PlantNode::sensor_frames(const StepInputs<Q16>& in, int64_t tick, bool operator_alive, can::CanFrame* out) {
     // The operator's frames go first (lockstep: they belong to this tick) or, in real time,
     // last: a request must not reach the firmware in a tick before the sensors it relies on.
-    can::CanFrame ops[6];  // up to three commands, each with its AuthTag
+    can::CanFrame ops[8];  // up to four commands, each with its AuthTag
     int n_ops = 0;
     auto sign = [&] {
         if (!signer_.ready()) return;
@@ -31,6 +31,14 @@ int PlantNode::sensor_frames(const StepInputs<Q16>& in, int64_t tick, bool opera
         ++n_ops;
     };
     const OperatorCommands<Q16>& c = in.command;
+    if (operator_alive && param_queue_sent_ < param_queue_size_) {
+        can::ParamWriteMsg w;
+        w.param_id = param_queue_[param_queue_sent_].id;
+        w.value = param_queue_[param_queue_sent_].value;
+        ++param_queue_sent_;
+        tx_.encode(w, ops[n_ops++]);
+        sign();
+    }
     if (operator_alive && (tick - 1) % heartbeat_ticks_ == 0) {
         can::FormationSetpointMsg f;
         f.turn_override = c.turn_override;

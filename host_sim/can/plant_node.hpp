@@ -43,6 +43,14 @@ public:
     void set_auth_session(uint32_t epoch, uint32_t last_counter) { signer_.on_session(epoch, last_counter); }
     bool auth_session_known() const { return signer_.ready(); }
 
+    // Parameter writes the operator sends before anything else, one ParamWrite (with its
+    // AuthTag) per tick from tick 1, as `mht_ctl param set` would: the run's parameter file and
+    // its calibration's controller conditions (SimConfig::param_writes).
+    void queue_param_write(uint8_t param_id, Q16 value) {
+        if (param_queue_size_ < kMaxParamWrites) param_queue_[param_queue_size_++] = {param_id, value};
+    }
+    static constexpr int kMaxParamWrites = 128;
+
     // Real time: the operator's frames after the sensor frames (see sensor_frames()).
     void set_operator_last(bool on) { operator_last_ = on; }
 
@@ -76,6 +84,12 @@ private:
     can::CanReceiver rx_;
     StepOutputs<Q16> outputs_{};
     uint8_t voltage_legs_ = 0;
+    struct ParamWrite {
+        uint8_t id;
+        Q16 value;
+    };
+    ParamWrite param_queue_[kMaxParamWrites]{};
+    int param_queue_size_ = 0, param_queue_sent_ = 0;
     uint32_t voltage_rx_us_[kLegCount]{};
     bool firmware_seen_ = false;
     int bus_off_count_ = 0;

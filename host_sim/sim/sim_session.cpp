@@ -134,8 +134,10 @@ void SimSession::fill_inputs(StepInputs<Q16>& in) {
     // setpoints and a heartbeat all along.
     OperatorCommands<Q16>& c = in.command;
     c.mode_request = ModeRequest::None;
-    if (tick_ == 1) c.mode_request = ModeRequest::Posture;
-    if (tick_ == std::max<int64_t>(follow_tick_, 2)) c.mode_request = ModeRequest::Follow;
+    // POSTURE once the parameter writes (one per tick from tick 1) are out.
+    const int64_t posture_tick = 1 + static_cast<int64_t>(config_.param_writes.size());
+    if (tick_ == posture_tick) c.mode_request = ModeRequest::Posture;
+    if (tick_ == std::max<int64_t>(follow_tick_, posture_tick + 1)) c.mode_request = ModeRequest::Follow;
     c.estop = false;
     c.range_d = q(s.range_d_m);
     c.bearing_d = q(s.bearing_d_rad);

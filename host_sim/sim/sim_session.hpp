@@ -22,6 +22,7 @@
 #include "host_sim/sensors/joint_encoders.hpp"
 #include "host_sim/sensors/leader_camera.hpp"
 #include "host_sim/sensors/leader_sensor.hpp"
+#include "host_sim/sim/param_overrides.hpp"
 #include "host_sim/sim/sample_row.hpp"
 
 namespace mht::sim {
@@ -42,6 +43,9 @@ struct SimConfig {
     ControllerKind controller = ControllerKind::Paper;  // --controller, sent with the setpoints
     LeaderSensorFactory make_leader_sensor = nullptr;  // --sensor; empty = the noise model
     std::vector<FaultSpec> faults{};  // --fault (host_sim/faults/)
+    // Firmware parameters the operator writes first (param_overrides.hpp): the calibration's
+    // controller conditions, then --params. POSTURE is requested once they are sent.
+    ParamWrites param_writes{};
 };
 
 class SimSession {
