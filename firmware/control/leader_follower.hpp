@@ -71,16 +71,17 @@ constexpr Q16 products_difference(Q16 a, Q16 b, Q16 c, Q16 d) {
     return Q16::from_wide((wide + (int64_t{1} << (Q16::kFracBits - 1))) >> Q16::kFracBits);
 }
 
-// Plain aggregate, embedded in the firmware's parameter set. The gains and the range dead-zone
-// were calibrated on the host plant's `physical` calibration, as the paper calibrated them on
-// the robot, and are used unchanged on `lms` (how: host_sim/README.md, "Gains").
+// Plain aggregate, embedded in the firmware's parameter set. The four gains were fitted once,
+// jointly with the hydraulic twin's plant parameters, to the paper's robot and LMS figures
+// (tools/calibrate-twin; host_sim/README.md, "The hydraulic twin"), and serve both
+// calibrations, as the paper's robot gains served its simulation.
 template <class T>
 struct LeaderFollowerParams {
-    T kp_x = num<T>(1.0);   // K_Px, (m/s)/m
-    T ki_x = num<T>(0.0);   // K_Ix, (m/s)/(m s)
+    T kp_x = num<T>(0.6096);  // K_Px, (m/s)/m
+    T ki_x = num<T>(0.1945);  // K_Ix, (m/s)/(m s)
     T kd_x = num<T>(0.0);   // K_Dx, (m/s)/(m/s)
-    T kp_y = num<T>(2.0);   // K_Py, (rad/s)/m
-    T ki_y = num<T>(0.3);   // K_Iy, (rad/s)/(m s)
+    T kp_y = num<T>(1.189);   // K_Py, (rad/s)/m
+    T ki_y = num<T>(0.1509);  // K_Iy, (rad/s)/(m s)
     T kd_y = num<T>(0.0);   // K_Dy, (rad/s)/(m/s)
     T dead_zone_x = num<T>(0.03);   // m
     T dead_zone_y = num<T>(0.035);  // m (2 deg at 1 m)

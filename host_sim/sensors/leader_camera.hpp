@@ -1,10 +1,15 @@
 // The vision system: range and bearing of the leader, one frame every 1/30 s, delivered 50 ms
 // after it was captured (the frame's age counts from capture), with noise
 //   sigma_range = 1% of range + 1 cm,  sigma_bearing = 0.5 deg.
-// The pan-tilt unit follows the leader only within +-159 deg of the chassis axis: outside it
-// no frame is produced (the sequence number stops, the measurement ages).
+// The pan-tilt unit (the robot's FLIR PTU-D46-17.5, paper Fig. 5) points the camera at the
+// leader: after each frame that saw the ball it slews towards the ball's bearing at most at
+// its rate limit, and only within +-159 deg of the chassis axis. The ball is seen only inside
+// the camera's field of view (62 deg, +-31 deg about the pan angle); a frame without it has
+// quality 0 (the firmware ignores it). The bearing is the pan angle plus the ball's angle in
+// the image, so it is the true bearing plus the noise whenever the ball is in view.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <deque>
@@ -22,6 +27,10 @@ struct CameraParams {
     double range_sigma_m = 0.01;
     double bearing_sigma_rad = 0.5 * M_PI / 180.0;
     double pan_limit_rad = 159.0 * M_PI / 180.0;
+    double half_field_of_view_rad = 31.0 * M_PI / 180.0;
+    // The tracking loop's slew limit: below the unit's 300 deg/s (FLIR datasheet), as a
+    // pan command loop at the frame rate would; assumed.
+    double pan_rate_limit_radps = 60.0 * M_PI / 180.0;
 };
 
 struct CameraFrame {
@@ -47,13 +56,22 @@ public:
         const double t = next_capture_;
         ++frame_index_;
         next_capture_ = first_ + static_cast<double>(frame_index_) / params_.frame_rate_hz;
-        if (std::abs(true_bearing_rad) > params_.pan_limit_rad) return;
+        // The pan unit slewed towards the last seen bearing since the previous frame.
+        const double slew = params_.pan_rate_limit_radps / params_.frame_rate_hz;
+        pan_ = std::clamp(pan_ + std::clamp(pan_target_ - pan_, -slew, slew), -params_.pan_limit_rad,
+                          params_.pan_limit_rad);
+        if (std::abs(std::remainder(true_bearing_rad - pan_, 2.0 * M_PI)) > params_.half_field_of_view_rad) {
+            pending_.push_back({t, 0.0, 0.0, ++sequence_, 0});  // the ball is out of the image
+            return;
+        }
         std::normal_distribution<double> unit(0.0, 1.0);
         const double sigma_r = params_.range_sigma_fraction * true_range_m + params_.range_sigma_m;
         const double range = std::max(0.0, true_range_m + sigma_r * unit(rng_));
         const double bearing = std::remainder(true_bearing_rad + params_.bearing_sigma_rad * unit(rng_), 2.0 * M_PI);
         pending_.push_back({t, range, bearing, ++sequence_});
+        pan_target_ = bearing;
     }
+    double pan_rad() const { return pan_; }
 
     // The newest frame whose delivery time has passed, if any was ever delivered.
     std::optional<CameraFrame> newest_delivered(double now_s) {
@@ -71,6 +89,7 @@ private:
     double first_ = next_capture_;
     uint64_t frame_index_ = 0;
     uint32_t sequence_ = 0;
+    double pan_ = 0.0, pan_target_ = 0.0;  // rad, about the chassis axis
     std::deque<CameraFrame> pending_;
     std::optional<CameraFrame> delivered_;
 };

@@ -1,0 +1,82 @@
+// The hydraulic twin reproduces the paper's figures with the paper's controller and one gain
+// set (host_sim/README.md, "The twin"): each band below holds for every seed 1-5; the worst
+// and the median seed are printed beside the paper's figure.
+//   physical (the robot, Figs. 9, 11, 12): quarter circle 0.42 m +-15%, 22 deg +-20%, back at
+//     the setpoint 10 s +-30% after the leader stops; ramp: range reached after 9 s +-15%,
+//     max pitch error 3 deg +-30%
+//   lms (the LMS simulation, Fig. 8): quarter circle 0.46 m +-15%, 37 deg +-20%, 19 s +-30%
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "tests/scenario/scenario_support.hpp"
+
+namespace {
+
+using namespace mht::scenario_test;
+using nlohmann::json;
+
+std::vector<json> runs(const std::string& scenario, const std::string& calibration) {
+    std::vector<json> out;
+    for (int seed = 1; seed <= 5; ++seed) {
+        const SimRun r = run_sim("--scenario " + scenario + " --controller paper --calibration " + calibration +
+                                     " --seed " + std::to_string(seed),
+                                 "twin_" + scenario + "_" + calibration + "_" + std::to_string(seed));
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        out.push_back(read_metrics(r));
+    }
+    return out;
+}
+
+// Every seed's figure within target +-tolerance (relative); a run that never reaches or
+// settles (null) is out of every band.
+void expect_band(const std::vector<json>& ms, const char* key, double target, double tolerance,
+                 const char* what) {
+    std::vector<double> v;
+    for (const json& m : ms) {
+        ASSERT_TRUE(m.is_object());
+        ASSERT_FALSE(m[key].is_null()) << what << ": " << key << " is null (never reached)";
+        v.push_back(m[key].get<double>());
+    }
+    std::vector<double> sorted = v;
+    std::sort(sorted.begin(), sorted.end());
+    const double worst = *std::max_element(v.begin(), v.end(), [&](double a, double b) {
+        return std::abs(a - target) < std::abs(b - target);
+    });
+    std::printf("%s %s: paper %g, band +-%.0f%%; median %.3f, worst %.3f (seeds 1-5: %.3f %.3f %.3f %.3f %.3f)\n",
+                what, key, target, 100.0 * tolerance, sorted[2], worst, v[0], v[1], v[2], v[3], v[4]);
+    for (size_t i = 0; i < v.size(); ++i)
+        EXPECT_NEAR(v[i], target, tolerance * target) << what << " " << key << ", seed " << i + 1;
+}
+
+TEST(TwinCalibration, PhysicalQuarterCircleIsThePapersRobot) {
+    const std::vector<json> ms = runs("quarter_circle", "physical");
+    expect_band(ms, "max_range_error_m", 0.42, 0.15, "quarter_circle/physical");
+    expect_band(ms, "max_bearing_error_deg", 22.0, 0.20, "quarter_circle/physical");
+    expect_band(ms, "settle_time_s", 10.0, 0.30, "quarter_circle/physical");
+    // As on the robot: the errors grow while the leader moves and fall after it stops.
+    for (const json& m : ms) {
+        const double stop = m["leader_stop_time_s"].get<double>();
+        EXPECT_GT(m["max_range_error_time_s"].get<double>(), 2.0);
+        EXPECT_LE(m["max_range_error_time_s"].get<double>(), stop + 1.0);
+        EXPECT_LE(std::abs(m["final_range_error_m"].get<double>()), 0.05);
+    }
+}
+
+TEST(TwinCalibration, PhysicalRampIsThePapersRobot) {
+    const std::vector<json> ms = runs("ramp", "physical");
+    expect_band(ms, "reach_time_s", 9.0, 0.15, "ramp/physical");
+    expect_band(ms, "max_pitch_error_deg", 3.0, 0.30, "ramp/physical");
+}
+
+TEST(TwinCalibration, LmsQuarterCircleIsThePapersSimulation) {
+    const std::vector<json> ms = runs("quarter_circle", "lms");
+    expect_band(ms, "max_range_error_m", 0.46, 0.15, "quarter_circle/lms");
+    expect_band(ms, "max_bearing_error_deg", 37.0, 0.20, "quarter_circle/lms");
+    expect_band(ms, "settle_time_s", 19.0, 0.30, "quarter_circle/lms");
+}
+
+}  // namespace
