@@ -1,7 +1,7 @@
 #include "firmware/app/app_loop.hpp"
 
 #include "firmware/app/control_step.hpp"
-#include "firmware/app/params.hpp"
+#include "firmware/params/params.hpp"
 #include "firmware/app/step_io.hpp"
 #include "hal/hal.hpp"
 

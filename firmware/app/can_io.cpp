@@ -2,8 +2,8 @@
 
 #include <new>  // placement new into the parameter scratch (no allocation)
 
-#include "firmware/app/param_fields.hpp"
-#include "firmware/app/params.hpp"
+#include "firmware/params/param_fields.hpp"
+#include "firmware/params/params.hpp"
 
 namespace mht {
 
@@ -223,11 +223,12 @@ void CanIo::on_param(bool write, uint8_t id, Q16 value) {
         rb.status = static_cast<uint8_t>(can::ParamStatus::ReadOnly);
         return;
     }
-    if (id >= kParamFieldCount<Q16>) {
+    const ParamField<Q16>* row = param_by_id<Q16>(id);
+    if (row == nullptr) {
         rb.status = static_cast<uint8_t>(can::ParamStatus::UnknownParam);
         return;
     }
-    const ParamField<Q16>& field = kParamFields<Q16>[id];
+    const ParamField<Q16>& field = *row;
     rb.status = static_cast<uint8_t>(can::ParamStatus::Ok);
     if (write) {
         Params<Q16>* candidate = new (&scratch_.params) Params<Q16>(step_->params());

@@ -34,7 +34,7 @@
 #include "firmware/math/q16.hpp"
 #include "firmware/security/command_auth.hpp"
 #include "firmware/security/key_provisioning.hpp"
-#include "firmware/storage/param_store.hpp"
+#include "firmware/params/param_store.hpp"
 
 namespace mht {
 
@@ -110,7 +110,7 @@ public:
     // The FirmwareAuthSession frame (also sent at boot by host HALs, after the boot status).
     void make_auth_session(can::CanFrame& frame);
 
-    // Parameters that survive power loss (firmware/storage/param_store.hpp), on a board with
+    // Parameters that survive power loss (firmware/params/param_store.hpp), on a board with
     // flash: loads the set in force from the two banks into the attached step (call after
     // attach_step(), before the first tick) and keeps the store for ParamSave frames. The first
     // make_frames() then reports the outcome in a ParamSaveResult (outcome Report). Without it,

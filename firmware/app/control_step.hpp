@@ -34,8 +34,8 @@
 
 #include "firmware/app/fault_monitor.hpp"
 #include "firmware/app/mode_machine.hpp"
-#include "firmware/app/param_validation.hpp"
-#include "firmware/app/params.hpp"
+#include "firmware/params/param_validation.hpp"
+#include "firmware/params/params.hpp"
 #include "firmware/app/step_io.hpp"
 #include "firmware/app/time_units.hpp"
 #include "firmware/control/diff_drive.hpp"

@@ -1,6 +1,6 @@
 #include "firmware/security/boot_epoch.hpp"
 
-#include "firmware/storage/param_store.hpp"
+#include "firmware/storage/bank_store.hpp"
 #include "firmware/storage/record.hpp"
 
 namespace mht::security {

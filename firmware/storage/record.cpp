@@ -90,8 +90,8 @@ FlashResult write_record(const FlashDevice& flash, uint32_t sector, const Record
 }
 
 RecordStatus read_record(const FlashDevice& flash, uint32_t sector, uint32_t magic,
-                         uint16_t version, RecordHeader& header, uint8_t* payload,
-                         uint32_t capacity) {
+                         uint16_t oldest_version, uint16_t newest_version, RecordHeader& header,
+                         uint8_t* payload, uint32_t capacity) {
     const uint32_t base = sector_address(sector);
     uint8_t head[kRecordHeaderBytes];
     if (flash_read(flash, base, head, kRecordHeaderBytes) != FlashResult::Ok) {
@@ -104,7 +104,7 @@ RecordStatus read_record(const FlashDevice& flash, uint32_t sector, uint32_t mag
     h.version = get_u16(&head[8]);
     h.length = get_u16(&head[10]);
     if (h.magic != magic) return RecordStatus::BadMagic;
-    if (h.version != version) return RecordStatus::BadVersion;
+    if (h.version < oldest_version || h.version > newest_version) return RecordStatus::BadVersion;
     if (h.length > kRecordMaxPayload) return RecordStatus::BadLength;
 
     uint8_t commit[kRecordCommitBytes];

@@ -2,7 +2,7 @@
 // record are stored in.
 //
 // Layout (little-endian, every part phrase-aligned, sector base = offset 0):
-//   0   magic     u32   what the record is (kParamMagic, kKeyMagic)
+//   0   magic     u32   what the record is (kParamMagic, kKeyMagic, kEpochMagic)
 //   4   sequence  u32   bank sequence number (key record: 0)
 //   8   version   u16   payload format version
 //   10  length    u16   payload bytes
@@ -67,10 +67,18 @@ constexpr uint32_t record_operation_count(uint32_t length) {
 FlashResult write_record(const FlashDevice& flash, uint32_t sector, const RecordHeader& header,
                          const uint8_t* payload);
 
-// Reads and checks the record in `sector`. On Valid, `header` holds its header and the first
-// min(length, capacity) payload bytes are in `payload` (the CRC covers all of them).
+// Reads and checks the record in `sector`, of a payload version in [oldest_version,
+// newest_version] (a reader that still reads older formats). On Valid, `header` holds its header
+// and the first min(length, capacity) payload bytes are in `payload` (the CRC covers all).
 RecordStatus read_record(const FlashDevice& flash, uint32_t sector, uint32_t magic,
-                         uint16_t version, RecordHeader& header, uint8_t* payload,
-                         uint32_t capacity);
+                         uint16_t oldest_version, uint16_t newest_version, RecordHeader& header,
+                         uint8_t* payload, uint32_t capacity);
+
+// The same for exactly one version.
+inline RecordStatus read_record(const FlashDevice& flash, uint32_t sector, uint32_t magic,
+                                uint16_t version, RecordHeader& header, uint8_t* payload,
+                                uint32_t capacity) {
+    return read_record(flash, sector, magic, version, version, header, payload, capacity);
+}
 
 }  // namespace mht::storage

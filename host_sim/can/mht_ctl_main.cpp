@@ -23,7 +23,7 @@
 #include <optional>
 #include <string>
 
-#include "firmware/app/param_fields.hpp"
+#include "firmware/params/param_fields.hpp"
 #include "firmware/security/key_provisioning.hpp"
 #include "firmware/security/key_record.hpp"
 #include "host_sim/can/command_key.hpp"

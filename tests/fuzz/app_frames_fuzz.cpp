@@ -23,7 +23,7 @@
 
 #include "firmware/app/can_io.hpp"
 #include "firmware/app/control_step.hpp"
-#include "firmware/app/params.hpp"
+#include "firmware/params/params.hpp"
 #include "firmware/can/can_receiver.hpp"
 #include "firmware/can/message_table.hpp"
 #include "firmware/robot/robot_model.hpp"

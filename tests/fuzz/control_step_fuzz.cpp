@@ -16,7 +16,7 @@
 #include <cstdint>
 
 #include "firmware/app/control_step.hpp"
-#include "firmware/app/params.hpp"
+#include "firmware/params/params.hpp"
 #include "tests/fuzz/fuzz_bytes.hpp"
 #include "tests/fuzz/step_invariants.hpp"
 

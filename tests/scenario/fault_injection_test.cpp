@@ -19,7 +19,7 @@ namespace {
 
 using namespace mht::scenario_test;
 
-constexpr double kWatchdogS = 0.5;        // firmware/app/params.hpp TimeoutParams::command
+constexpr double kWatchdogS = 0.5;        // firmware/params/params.hpp TimeoutParams::command
 constexpr double kPeriodS = 0.01;         // control period
 constexpr double kActuatorTimeoutS = 0.05;  // host_sim/can/plant_node.hpp kActuatorTimeoutUs
 constexpr double kTick = 1e-6;            // slack for printed times

@@ -15,7 +15,7 @@
 #include <type_traits>
 
 #include "firmware/app/control_step.hpp"
-#include "firmware/app/params.hpp"
+#include "firmware/params/params.hpp"
 #include "firmware/math/fixed_math.hpp"
 #include "hal/qemu_m4/hal_qemu.hpp"
 #include "hal/qemu_m4/semihosting.hpp"

@@ -12,13 +12,13 @@
 #include <vector>
 
 #include "firmware/app/can_io.hpp"
-#include "firmware/app/param_fields.hpp"
-#include "firmware/app/params.hpp"
+#include "firmware/params/param_fields.hpp"
+#include "firmware/params/params.hpp"
 #include "firmware/can/can_receiver.hpp"
 #include "firmware/can/can_transmitter.hpp"
 #include "firmware/can/message_table.hpp"
 #include "firmware/security/command_auth.hpp"
-#include "firmware/storage/param_store.hpp"
+#include "firmware/params/param_store.hpp"
 #include "host_sim/flash_emulator/flash_emulator.hpp"
 #include "tests/unit/control_step_rig.hpp"
 

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "firmware/app/can_io.hpp"
-#include "firmware/app/param_fields.hpp"
-#include "firmware/app/params.hpp"
+#include "firmware/params/param_fields.hpp"
+#include "firmware/params/params.hpp"
 #include "firmware/can/can_receiver.hpp"
 #include "firmware/can/can_transmitter.hpp"
 #include "firmware/can/message_table.hpp"

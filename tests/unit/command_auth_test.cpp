@@ -14,7 +14,7 @@
 #include "firmware/security/command_mac.hpp"
 #include "firmware/security/key_provisioning.hpp"
 #include "firmware/security/key_record.hpp"
-#include "firmware/storage/param_store.hpp"
+#include "firmware/params/param_store.hpp"
 #include "host_sim/flash_emulator/flash_emulator.hpp"
 
 namespace mht::security {

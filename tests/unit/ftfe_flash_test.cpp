@@ -8,11 +8,11 @@
 #include <cstring>
 #include <vector>
 
-#include "firmware/app/param_validation.hpp"
+#include "firmware/params/param_validation.hpp"
 #include "firmware/security/boot_epoch.hpp"
 #include "firmware/security/key_record.hpp"
-#include "firmware/storage/param_codec.hpp"
-#include "firmware/storage/param_store.hpp"
+#include "firmware/params/param_codec.hpp"
+#include "firmware/params/param_store.hpp"
 #include "firmware/storage/record.hpp"
 #include "hal/k64f/ftfe_flash.hpp"
 #include "hal/k64f/ftfe_sequence.hpp"

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "firmware/app/param_fields.hpp"
-#include "firmware/app/param_validation.hpp"
-#include "firmware/storage/param_codec.hpp"
-#include "firmware/storage/param_store.hpp"
+#include "firmware/params/param_fields.hpp"
+#include "firmware/params/param_validation.hpp"
+#include "firmware/params/param_codec.hpp"
+#include "firmware/params/param_store.hpp"
 #include "firmware/storage/record.hpp"
 #include "host_sim/flash_emulator/flash_emulator.hpp"
 

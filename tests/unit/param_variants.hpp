@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "firmware/app/param_validation.hpp"
-#include "firmware/app/params.hpp"
+#include "firmware/params/param_validation.hpp"
+#include "firmware/params/params.hpp"
 
 namespace mht::test {
 

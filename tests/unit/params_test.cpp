@@ -8,9 +8,9 @@
 #include <string>
 
 #include "firmware/app/control_step.hpp"
-#include "firmware/app/param_fields.hpp"
-#include "firmware/app/param_validation.hpp"
-#include "firmware/app/params.hpp"
+#include "firmware/params/param_fields.hpp"
+#include "firmware/params/param_validation.hpp"
+#include "firmware/params/params.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "firmware/app/control_step.hpp"
-#include "firmware/app/params.hpp"
+#include "firmware/params/params.hpp"
 #include "tests/target/pil/digest.hpp"
 #include "tests/target/pil/step_words.hpp"
 

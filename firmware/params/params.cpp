@@ -1,4 +1,4 @@
-#include "firmware/app/param_validation.hpp"
+#include "firmware/params/param_validation.hpp"
 
 namespace mht {
 

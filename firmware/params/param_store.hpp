@@ -1,11 +1,11 @@
-// Parameters that survive power loss: two banks (two flash sectors), each holding at most one
-// committed record (record.hpp) of the Params<Q16> payload (param_codec.hpp).
+// Parameters that survive power loss: Params<Q16> (param_codec.hpp) in the two-bank record
+// store of firmware/storage/bank_store.hpp, which handles the bytes. Here: what a record means
+// and which ones are usable.
 //
-// Save: erase and write the bank that does NOT hold the newest valid set, with sequence + 1.
-//   The newest valid set is never touched, so a save torn at any point leaves it loadable.
-// Load: of the banks whose record is committed, CRC-correct and whose every field passes the
-//   normal parameter validation, take the one with the newer sequence (wrap-safe: a is newer
-//   than b when int32(a - b) > 0). None: the defaults, and FaultFamily::ParameterStore.
+// Load: of the banks whose record is committed, CRC-correct, of a format this firmware reads
+//   (1 or 2) and whose every field passes the normal parameter validation, the newer one. None:
+//   the defaults, and FaultFamily::ParameterStore.
+// Save: always format 2, into the bank not holding the newest valid set, with sequence + 1.
 //
 // The banks alternate, so each save costs one sector erase; at 10^5 FTFE erase cycles per
 // sector that is 2x10^5 saves. Saves happen on operator request, not from the control step
@@ -15,8 +15,9 @@
 #include <cstdint>
 
 #include "firmware/app/modes.hpp"
-#include "firmware/app/param_validation.hpp"
-#include "firmware/app/params.hpp"
+#include "firmware/params/param_validation.hpp"
+#include "firmware/params/params.hpp"
+#include "firmware/storage/bank_store.hpp"
 #include "firmware/storage/flash.hpp"
 #include "firmware/storage/record.hpp"
 
@@ -24,19 +25,13 @@ namespace mht::storage {
 
 inline constexpr uint32_t kParamMagic = 0x5052484Du;  // "MHRP" little-endian
 
-struct ParamStoreLayout {
-    uint32_t bank_sector[2];
-};
-
-// a is a later sequence number than b (serial-number arithmetic, RFC 1982 style).
-constexpr bool sequence_newer(uint32_t a, uint32_t b) {
-    return static_cast<int32_t>(a - b) > 0;
-}
+using ParamStoreLayout = BankLayout;
 
 struct BankState {
     RecordStatus record = RecordStatus::Blank;
     ParamStatus params{};  // validation of the decoded set (meaningful when record is Valid)
     uint32_t sequence = 0;
+    uint16_t version = 0;  // the record's format (kParamFormatPositional or kParamFormatVersion)
     constexpr bool usable() const { return record == RecordStatus::Valid && params.ok(); }
 };
 

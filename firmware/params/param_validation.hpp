@@ -1,21 +1,23 @@
 // Validation of a whole parameter set, and changes that keep the old set when they fail.
 //
-// A set is valid when every field of the table (param_fields.hpp) lies in its [min, max] and
+// A set is valid when every field of the table (param_table.hpp, generated from
+// tools/params/params.py) lies in its [min, max] and
 // the fields agree with each other:
 //   limits.hip_min < limits.hip_max, limits.knee_min < limits.knee_max,
 //   setpoint.height_min < setpoint.height_max, setpoint.separation_min <= separation_max,
 //   the default setpoint inside the setpoint limits,
 //   setpoint.height_max - geom.wheel_radius < geom.thigh + geom.shank (reachable), and
 //   setpoint.height_min > geom.wheel_radius (the hips above the wheel centres).
-// The status names the first offending field (its table index): for a pair that disagrees,
-// the second field of the pair.
+// The status names the first offending field (its id): for a pair that disagrees, the second
+// field of the pair. The range rules are the table's; these cross-field rules are the only
+// hand-written ones.
 #pragma once
 
 #include <cstdint>
 
-#include "firmware/app/param_fields.hpp"
-#include "firmware/app/params.hpp"
 #include "firmware/math/scalar.hpp"
+#include "firmware/params/param_fields.hpp"
+#include "firmware/params/params.hpp"
 
 namespace mht {
 
@@ -28,40 +30,37 @@ enum class ParamError : uint8_t {
 
 struct ParamStatus {
     ParamError error = ParamError::Ok;
-    int16_t field = -1;  // index into kParamFields, -1 when none applies
+    int16_t field = -1;  // id of the offending field (param_table.hpp), -1 when none applies
 
     constexpr bool ok() const { return error == ParamError::Ok; }
 };
 
 namespace param_detail {
 
-template <class T>
-constexpr ParamStatus inconsistent(const char* name) {
-    return ParamStatus{ParamError::Inconsistent, static_cast<int16_t>(find_param_field<T>(name))};
-}
+constexpr ParamStatus inconsistent(int16_t id) { return ParamStatus{ParamError::Inconsistent, id}; }
 
 template <class T>
 ParamStatus check_consistency(const Params<T>& p) {
     const LegJointLimits<T>& lim = p.posture.limits;
-    if (!(lim.hip_min < lim.hip_max)) return inconsistent<T>("limits.hip_max");
-    if (!(lim.knee_min < lim.knee_max)) return inconsistent<T>("limits.knee_max");
+    if (!(lim.hip_min < lim.hip_max)) return inconsistent(param_id::limits_hip_max);
+    if (!(lim.knee_min < lim.knee_max)) return inconsistent(param_id::limits_knee_max);
     const PostureSetpointLimits<T>& sl = p.posture_limits;
-    if (!(sl.height_min < sl.height_max)) return inconsistent<T>("setpoint.height_max");
-    if (sl.separation_max < sl.separation_min) return inconsistent<T>("setpoint.separation_max");
+    if (!(sl.height_min < sl.height_max)) return inconsistent(param_id::setpoint_height_max);
+    if (sl.separation_max < sl.separation_min) return inconsistent(param_id::setpoint_separation_max);
     const PostureSetpoint<T>& d = p.posture_default;
-    if (abs_of(d.pitch) > sl.pitch_max) return inconsistent<T>("setpoint.pitch");
-    if (abs_of(d.roll) > sl.roll_max) return inconsistent<T>("setpoint.roll");
+    if (abs_of(d.pitch) > sl.pitch_max) return inconsistent(param_id::setpoint_pitch);
+    if (abs_of(d.roll) > sl.roll_max) return inconsistent(param_id::setpoint_roll);
     if (d.height < sl.height_min || d.height > sl.height_max) {
-        return inconsistent<T>("setpoint.height");
+        return inconsistent(param_id::setpoint_height);
     }
     if (d.wheel_separation < sl.separation_min || d.wheel_separation > sl.separation_max) {
-        return inconsistent<T>("setpoint.separation");
+        return inconsistent(param_id::setpoint_separation);
     }
     const ChassisGeometry<T>& g = p.geometry;
     if (!(sl.height_max - g.wheel_radius < g.leg.thigh + g.leg.shank)) {
-        return inconsistent<T>("setpoint.height_max");
+        return inconsistent(param_id::setpoint_height_max);
     }
-    if (!(sl.height_min > g.wheel_radius)) return inconsistent<T>("setpoint.height_min");
+    if (!(sl.height_min > g.wheel_radius)) return inconsistent(param_id::setpoint_height_min);
     return ParamStatus{};
 }
 
@@ -69,10 +68,9 @@ ParamStatus check_consistency(const Params<T>& p) {
 
 template <class T>
 ParamStatus validate_params(const Params<T>& p) {
-    for (int i = 0; i < kParamFieldCount<T>; ++i) {
-        const ParamField<T>& f = kParamFields<T>[i];
+    for (const ParamField<T>& f : kParamFields<T>) {
         const T v = f.get(p);
-        if (v < f.min || v > f.max) return ParamStatus{ParamError::OutOfRange, static_cast<int16_t>(i)};
+        if (v < f.min || v > f.max) return ParamStatus{ParamError::OutOfRange, f.id};
     }
     return param_detail::check_consistency(p);
 }
@@ -85,12 +83,13 @@ ParamStatus assign_params(Params<T>& current, const Params<T>& candidate) {
     return s;
 }
 
-// Sets one field by table index; the set is validated as a whole, unchanged on failure.
+// Sets one field by id; the set is validated as a whole, unchanged on failure.
 template <class T>
-ParamStatus set_param(Params<T>& current, int index, T value) {
-    if (index < 0 || index >= kParamFieldCount<T>) return ParamStatus{ParamError::UnknownName, -1};
+ParamStatus set_param(Params<T>& current, int id, T value) {
+    const ParamField<T>* field = param_by_id<T>(id);
+    if (field == nullptr) return ParamStatus{ParamError::UnknownName, -1};
     Params<T> candidate = current;
-    kParamFields<T>[index].ref(candidate) = value;
+    field->ref(candidate) = value;
     return assign_params(current, candidate);
 }
 
@@ -102,9 +101,9 @@ ParamStatus set_param(Params<T>& current, const char* name, T value) {
 // Reads one field by name; false (and `value` untouched) for an unknown name.
 template <class T>
 bool get_param(const Params<T>& p, const char* name, T& value) {
-    const int index = find_param_field<T>(name);
-    if (index < 0) return false;
-    value = kParamFields<T>[index].get(p);
+    const ParamField<T>* field = param_by_id<T>(find_param_field<T>(name));
+    if (field == nullptr) return false;
+    value = field->get(p);
     return true;
 }
 
