@@ -39,6 +39,19 @@ bool same_params(const Params<Q16>& a, const Params<Q16>& b) {
 
 Params<Q16> variant(int k) { return mht::test::param_variant(k); }
 
+// The 4 value bytes of parameter `id` in a format-2 payload (entries: u16 id, i32 value).
+uint8_t* value_bytes(uint8_t* payload, int id) {
+    for (uint32_t off = 0; off < kParamPayloadBytes; off += kParamEntryBytes) {
+        if ((payload[off] | (payload[off + 1] << 8)) == id) return payload + off + 2;
+    }
+    ADD_FAILURE() << "no entry for id " << id;
+    return payload;
+}
+
+ParamStatus decode(const uint8_t* payload, uint32_t length, Params<Q16>& out) {
+    return decode_params(kParamFormatVersion, payload, length, length, out);
+}
+
 uint32_t crc32_bitwise(const std::vector<uint8_t>& d) {
     uint32_t c = 0xFFFFFFFFu;
     for (uint8_t b : d) {
@@ -73,7 +86,7 @@ TEST(ParamCodec, RoundTripsEveryField) {
     uint8_t bytes[kParamPayloadBytes];
     encode_params(p, bytes);
     Params<Q16> back = default_params<Q16>();
-    ASSERT_TRUE(decode_params(bytes, kParamPayloadBytes, back).ok());
+    ASSERT_TRUE(decode(bytes, kParamPayloadBytes, back).ok());
     EXPECT_TRUE(same_params(p, back));
     EXPECT_FALSE(same_params(default_params<Q16>(), back));
 }
@@ -83,9 +96,9 @@ TEST(ParamCodec, OutOfRangeFieldIsRejectedAndNamed) {
     encode_params(default_params<Q16>(), bytes);
     const int kp = find_param_field<Q16>("lf.kp_x");
     const auto raw = static_cast<uint32_t>(Q16::from_double(150.0).raw());  // max is 100
-    for (uint32_t i = 0; i < 4; ++i) bytes[static_cast<uint32_t>(kp) * 4 + i] = static_cast<uint8_t>(raw >> (8 * i));
+    for (uint32_t i = 0; i < 4; ++i) value_bytes(bytes, kp)[i] = static_cast<uint8_t>(raw >> (8 * i));
     Params<Q16> out = variant(1);
-    const ParamStatus s = decode_params(bytes, kParamPayloadBytes, out);
+    const ParamStatus s = decode(bytes, kParamPayloadBytes, out);
     EXPECT_EQ(s.error, ParamError::OutOfRange);
     EXPECT_EQ(s.field, kp);
     EXPECT_TRUE(same_params(out, variant(1)));  // untouched
@@ -97,9 +110,9 @@ TEST(ParamCodec, OlderShorterRecordKeepsDefaultsForMissingFields) {
     uint8_t bytes[kParamPayloadBytes];
     encode_params(p, bytes);
     Params<Q16> out = default_params<Q16>();
-    ASSERT_TRUE(decode_params(bytes, 8, out).ok());  // only the first two fields
+    ASSERT_TRUE(decode(bytes, 2 * kParamEntryBytes, out).ok());  // only the first two entries
     EXPECT_EQ(out.geometry.wheel_radius, Q16::from_double(0.09));
-    EXPECT_EQ(decode_params(bytes, 6, out).error, ParamError::OutOfRange);  // not whole fields
+    EXPECT_EQ(decode(bytes, 8, out).error, ParamError::OutOfRange);  // not whole entries
 }
 
 TEST(FlashEmulator, PhraseProgramsOnceAndOnlyClearsBitsAndPersists) {
@@ -190,7 +203,7 @@ TEST(ParamStore, NewestRecordWithOutOfRangeValueFallsBackToTheOtherBank) {
     write_raw(emu, 0, 41, good);
     uint8_t bad[kParamPayloadBytes];
     encode_params(variant(3), bad);
-    bad[find_param_field<Q16>("imu.gravity") * 4 + 3] = 0x7F;  // ~32000 m/s^2, CRC still right
+    value_bytes(bad, find_param_field<Q16>("imu.gravity"))[3] = 0x7F;  // ~32000 m/s^2, CRC still right
     write_raw(emu, 1, 42, bad);
     Params<Q16> out = default_params<Q16>();
     const ParamLoadReport r = load_params(emu.device(), kLayout, out);
