@@ -12,7 +12,8 @@ pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET GLOBAL libsodium)
 # tests/unit/*_test.cpp are globbed by tests/CMakeLists.txt and link only the firmware; the
 # targets exist once the whole tree has been read, so link the extras then.
 function(mht_link_storage_security_tests)
-    foreach(name param_store_test param_store_power_cut_test command_auth_test boot_epoch_test
+    foreach(name param_store_test param_store_power_cut_test param_record_migration_test
+                 command_auth_test boot_epoch_test
                  can_io_auth_test can_io_param_save_test)
         if(TARGET ${name})
             target_link_libraries(${name} PRIVATE mht_flash_emulator)
