@@ -30,6 +30,7 @@ set_tests_properties(firmware_links_no_allocation PROPERTIES LABELS unit)
 
 add_subdirectory(bench)
 add_subdirectory(can)
+add_subdirectory(params)
 
 # Tests that boot the vcan virtual machine (tools/vcan-vm) run once, in the plain host build:
 # under the sanitizer build they would only repeat the same guest work.

@@ -224,10 +224,19 @@ int cmd_set(OperatorConsole& c, const Setpoints& s) {
     return cmd_status(c);
 }
 
+// Every parameter by group: id, name, default, [min, max], unit, description. The format is
+// tools/params/params_emit.py's LIST_*; the CTest mht_ctl_param_list_matches_table compares.
 int cmd_param_list() {
-    for (int i = 0; i < kParamFieldCount<double>; ++i) {
-        const ParamField<double>& f = kParamFields<double>[i];
-        std::printf("%3d %-28s [%g, %g] %s\n", i, f.name, f.min, f.max, f.unit);
+    for (int g = 0; g < static_cast<int>(std::size(kParamGroups)); ++g) {
+        std::printf("%s: %s\n", kParamGroups[g].name, kParamGroups[g].what);
+        for (const ParamDoc& doc : kParamDocs) {
+            if (doc.group != g) continue;
+            const ParamField<double>& f = *param_by_id<double>(doc.id);
+            char span[64];
+            std::snprintf(span, sizeof span, "[%g, %g]", f.min, f.max);
+            std::printf("%4d %-28s %-10g %-18s %-12s %s\n", f.id, f.name, f.default_value, span, f.unit,
+                        doc.description);
+        }
     }
     return 0;
 }
@@ -236,7 +245,7 @@ int cmd_param(OperatorConsole& c, const std::string& op, const std::string& name
     if (op != "get" && op != "set") return bad_input("param " + op + ": expected get, set, list, save or store");
     const int id = find_param_field<double>(name.c_str());
     if (id < 0) return bad_input("param " + name + ": unknown parameter (mht_ctl param list shows them)");
-    const ParamField<double>& field = kParamFields<double>[id];
+    const ParamField<double>& field = *param_by_id<double>(id);
     if (op == "set") {
         if (!value) return bad_input("param set " + name + ": needs a VALUE");
         if (!(*value >= field.min && *value <= field.max)) {

@@ -6,6 +6,8 @@
   gen_params.py --out-dir DIR --check  write both into DIR, compare with the committed files,
                                        print a diff and exit 1 if they differ (the CTest)
   gen_params.py --list                 print what `mht_ctl param list` prints
+  gen_params.py --list-against MHT_CTL run `MHT_CTL param list` and exit 1, with a diff, unless
+                                       it prints exactly that (the CTest)
 
 Standard library only (Debian's /usr/bin/python3). The table is validated before anything is
 written: ids unique, below NEXT_ID and not retired; names unique and inside their group;
@@ -18,6 +20,7 @@ import importlib.util
 import math
 import os
 import re
+import subprocess
 import sys
 
 sys.dont_write_bytecode = True  # keep the checkout free of __pycache__
@@ -115,6 +118,18 @@ def generate(model):
     return {HPP_PATH: params_emit.header(model), DOC_PATH: params_emit.markdown(model)}
 
 
+def compare_listing(program, expected):
+    run = subprocess.run([program, "param", "list"], capture_output=True, text=True, check=False)
+    if run.returncode != 0 or run.stdout != expected:
+        print(f"{program} param list (exit {run.returncode}) differs from the table:")
+        sys.stdout.writelines(difflib.unified_diff(
+            expected.splitlines(True), run.stdout.splitlines(True),
+            fromfile="table", tofile="mht_ctl param list", n=1))
+        return 1
+    print(f"{program} param list: every parameter, as in the table")
+    return 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--table", default=TABLE)
@@ -122,6 +137,8 @@ def main():
     parser.add_argument("--check", action="store_true",
                         help="compare what was written with the committed files")
     parser.add_argument("--list", action="store_true", help="print `mht_ctl param list`")
+    parser.add_argument("--list-against", metavar="MHT_CTL",
+                        help="compare `MHT_CTL param list` with the table")
     args = parser.parse_args()
     try:
         model = build_model(load_table(args.table))
@@ -131,6 +148,8 @@ def main():
     if args.list:
         sys.stdout.write(params_emit.listing(model))
         return 0
+    if args.list_against:
+        return compare_listing(args.list_against, params_emit.listing(model))
     status = 0
     for rel, text in generate(model).items():
         path = os.path.join(args.out_dir, rel)
