@@ -38,6 +38,7 @@ GROUPS = [
         (10, "setpoint.pitch_max", "posture_limits.pitch_max", "deg(15)", "0.0", "0.6", "rad", "largest |pitch| setpoint"),
         (11, "setpoint.roll_max", "posture_limits.roll_max", "deg(15)", "0.0", "0.6", "rad", "largest |roll| setpoint"),
         (12, "setpoint.height_min", "posture_limits.height_min", "0.20", "0.05", "2.0", "m", "lowest height setpoint (above the wheel radius)"),
+        # 0.60: hip to wheel centre 0.50 < L1 + L2 = 0.56.
         (13, "setpoint.height_max", "posture_limits.height_max", "0.60", "0.05", "2.0", "m", "highest height setpoint (hip to wheel centre < L1 + L2)"),
         (14, "setpoint.separation_min", "posture_limits.separation_min", "0.0", "0.0", "3.0", "m", "smallest wheel-separation setpoint"),
         (15, "setpoint.separation_max", "posture_limits.separation_max", "1.10", "0.0", "3.0", "m", "largest wheel-separation setpoint"),
@@ -126,6 +127,10 @@ GROUPS = [
         (42, "stop.max_accel", "stop.max_accel", "0.5", "0.01", "10.0", "m/s^2", "rate v ramps to zero"),
         (43, "stop.max_turn_accel", "stop.max_turn_accel", "1.0", "0.01", "20.0", "rad/s^2", "rate omega ramps to zero"),
     ]),
+    # For the actuator model of the plant: a hip or knee turns ~1 rad/s at 12 V (gain
+    # K ~ 1/12 (rad/s)/V), a wheel ~4.4 rad/s (K ~ 0.37), each with a first-order lag of order
+    # 0.1 s. K_P K ~ 0.8 gives a crisp loop without chasing noise; K_I = K_P / 0.2 s removes the
+    # steady-state error (a rate loop needs the integral to hold any speed).
     ("pid", "the joint-rate PID (rate error to voltage)", [
         (44, "pid.hip.kp", "pid.hip.kp", "10.0", "0.0", "1000.0", "V/(rad/s)", "hip proportional gain"),
         (45, "pid.hip.ki", "pid.hip.ki", "50.0", "0.0", "10000.0", "V/rad", "hip integral gain"),
@@ -141,6 +146,22 @@ GROUPS = [
         (55, "pid.wheel.tau", "pid.wheel.derivative_tau", "0.02", "0.0", "10.0", "s", "wheel low-pass on the measured acceleration"),
         (56, "pid.v_max", "pid.max_voltage", "12.0", "0.1", "48.0", "V", "voltage command limit"),
     ]),
+    # Sensor timeouts 0.125 s: 12 lost frames in a row are tolerated, the 13th is a fault.
+    # Why so long: the bus may lose sensor frames (fault injection frame-loss=0.2 drops each CAN
+    # frame independently with p = 0.2). A group goes stale when one of its frame streams loses
+    # k >= 13 frames in a row (age k x 10 ms > 125 ms). A run of >= k losses starts after a
+    # received frame with probability (1 - p) p^k per tick and stream, so over a 60 s run
+    # (N = 6000 ticks):
+    #   expected stale events = S x N x (1 - p) x p^13 = S x 6000 x 0.8 x 8.2e-10 = S x 3.9e-6
+    #   joints: 8 streams (angles + rates per leg) -> 3.1e-5; IMU: 2 streams -> 7.9e-6;
+    # i.e. a false fault in about one 60 s run in 25000 (P = 1 - exp(-3.9e-5)). With 0.03 s
+    # (k >= 4) it was 8 x 6000 x 0.8 x 1.6e-3 = 61 stale events per run: certain. The price is
+    # detection time: an IMU whose frames stop is stale 130 ms after its last frame, so FAULT is
+    # latched 130-140 ms after the failure (required: 200 ms). 0.125 s is exact in Q16.
+    # This needs a lost frame to cost only itself: the E2E alive-counter check accepts a counter
+    # jump on measurement frames (e2e.hpp). Under the strict +1 rule the frame after each loss
+    # was refused too, and the same 60 s run would see ~4 stale events at 0.12 s, ~0.04 even at
+    # 0.19 s. Tested: tests/unit/control_step_fault_detection_test.cpp (10 runs of 60 s at p = 0.2).
     ("timeout", "staleness of inputs (a stale input is a fault, or LEADER_LOST)", [
         (57, "timeout.joints", "timeout.joints", "0.125", "0.005", "1.0", "s", "older joint feedback is stale: FAULT"),
         (58, "timeout.imu", "timeout.imu", "0.125", "0.005", "1.0", "s", "an older IMU sample is stale: FAULT"),

@@ -93,6 +93,10 @@ def shown(value, text):
     return f"{s} ({text[4:-1]} deg)" if text.startswith("deg(") else s
 
 
+def cell(text):
+    return text.replace("|", "\\|")
+
+
 def markdown(model):
     out = ["# Parameters",
            "",
@@ -114,7 +118,7 @@ def markdown(model):
                 continue
             out.append(f"| {r['id']} | `{r['name']}` | {shown(r['default'], r['default_text'])} | "
                        f"{shown(r['min'], r['min_text'])} | {shown(r['max'], r['max_text'])} | "
-                       f"{r['unit']} | {r['description']} |")
+                       f"{r['unit']} | {cell(r['description'])} |")
         out.append("")
     ids = ", ".join(str(i) for i in model["retired"]) or "none"
     out += [f"Next free id: {model['next_id']}. Retired ids (never reused): {ids}.", ""]
