@@ -25,11 +25,9 @@ constexpr bool same_name(const char* a, const char* b) {
 }  // namespace param_detail
 
 // The row of parameter `id`, or nullptr for an id no parameter has (out of range or retired).
-// The table is in id order, so a table without retired ids is indexed directly.
+// A search, not an index, so retired ids may leave gaps (~100 rows: about a microsecond).
 template <class T>
 constexpr const ParamField<T>* param_by_id(int id) {
-    if (id < 0) return nullptr;
-    if (id < kParamFieldCount<T> && kParamFields<T>[id].id == id) return &kParamFields<T>[id];
     for (const ParamField<T>& f : kParamFields<T>) {
         if (f.id == id) return &f;
     }

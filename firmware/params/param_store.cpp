@@ -8,8 +8,8 @@ namespace {
 
 // What each bank decoded to, filled by the bank store's PayloadCheck.
 struct Decoded {
-    Params<Q16>* sets[2];  // where each bank decodes to (save: one scratch for both)
-    ParamStatus status[2];
+    Params<Q16>* sets[2]{};  // where each bank decodes to (save: one scratch for both)
+    ParamStatus status[2]{};
 };
 
 bool accept_params(void* context, int bank, uint16_t version, const uint8_t* payload,
