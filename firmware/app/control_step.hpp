@@ -132,8 +132,8 @@ T ramp_to_zero(T v, T step) {
 }  // namespace step_detail
 
 template <class T>
-ControlStep<T>::ControlStep(const Params<T>& params) : params_(default_params<T>()) {
-    init_status_ = validate_params(params);
+ControlStep<T>::ControlStep(const Params<T>& params)
+    : params_(default_params<T>()), init_status_(validate_params(params)) {
     apply(init_status_.ok() ? params : default_params<T>());
 }
 
@@ -234,7 +234,7 @@ template <class T>
 void ControlStep<T>::enhanced_command(const StepInputs<T>& in, const LeaderUpdate& leader,
                                       bool first) {
     const JointFeedback<T>& jf = in.joints.value;
-    T rolling[kLegCount];
+    T rolling[kLegCount]{};
     for (int i = 0; i < kLegCount; ++i) {
         const int hip = joint_index(leg_of(i), JointKind::Hip);
         rolling[i] = jf.rate[hip + 2] - jf.rate[hip] - jf.rate[hip + 1];
@@ -428,7 +428,7 @@ void ControlStep<T>::run(const StepInputs<T>& in, StepOutputs<T>& out) {
     tm.e_y = e_y_;
     tm.v_cmd = v_cmd_;
     tm.omega_cmd = omega_cmd_;
-    T rolling[kLegCount];
+    T rolling[kLegCount]{};
     for (int i = 0; i < kLegCount; ++i) {
         const int hip = joint_index(leg_of(i), JointKind::Hip);
         rolling[i] = jf.rate[hip + 2] - jf.rate[hip] - jf.rate[hip + 1];
