@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "firmware/app/param_fields.hpp"
+#include "firmware/params/param_fields.hpp"
 #include "host_sim/scenario/input_error.hpp"
 #include "host_sim/scenario/json_locate.hpp"
 
