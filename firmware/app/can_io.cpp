@@ -29,8 +29,9 @@ constexpr uint32_t kBusOffCountMax = 15;
 }  // namespace
 
 // One tick's worst case fits, so the voltage frames (last) are never cut off: read-backs, the
-// ParamSaveResult, four status frames, three telemetry frames, a voltage frame per leg.
-static_assert(CanIo::kMaxPendingReadbacks + 1 + 4 + 3 + kLegCount <= CanIo::kMaxTxFrames,
+// ParamSaveResult, four status frames, three telemetry frames and a rate-command frame per leg,
+// a voltage frame per leg.
+static_assert(CanIo::kMaxPendingReadbacks + 1 + 4 + 3 + kLegCount + kLegCount <= CanIo::kMaxTxFrames,
               "make_frames() capacity");
 
 CanIo::CanIo() : rx_(kFirmwareNode), watchdog_(kWatchdogAgeLimitUs) {
@@ -409,6 +410,11 @@ int CanIo::make_frames(const StepOutputs<Q16>& out, uint32_t loop_time_us, can::
         if (room()) tx_.encode(f, frames[n++]);
         if (room()) tx_.encode(mo, frames[n++]);
         if (room()) tx_.encode(po, frames[n++]);
+        for (int leg = 0; leg < kLegCount && room(); ++leg) {
+            can::TelemetryRateCmdMsg rc;
+            for (int k = 0; k < kJointsPerLeg; ++k) rc.rate_cmd[k] = t.joint_rate_cmd[leg * kJointsPerLeg + k];
+            tx_.encode(rc, frames[n++], leg);
+        }
     }
     for (int leg = 0; leg < kLegCount && room(); ++leg) {
         can::JointVoltageCmdMsg v;

@@ -19,8 +19,9 @@
 // setpoint and heartbeat frames). Rejected frames change nothing (CanReceiver).
 //
 // Outputs, per tick: pending parameter read-backs and ParamSaveResult, then status and rx errors every
-// status period (100 ms), telemetry every telemetry period (20 ms), then the four voltage
-// frames, FL..RR, so a lockstep plant can take JointVoltageCmd_RR as "this tick is complete".
+// status period (100 ms), telemetry (follow, motion, posture, then each leg's rate commands
+// FL..RR) every telemetry period (20 ms), then the four voltage frames, FL..RR, so a
+// lockstep plant can take JointVoltageCmd_RR as "this tick is complete".
 #pragma once
 
 #include <cstdint>
@@ -40,7 +41,7 @@ namespace mht {
 
 class CanIo {
 public:
-    static constexpr int kMaxTxFrames = 16;  // frames make_frames() can produce in one tick
+    static constexpr int kMaxTxFrames = 20;  // frames make_frames() can produce in one tick
     static constexpr int kMaxPendingReadbacks = 4;
     // Report periods in control ticks (the catalogue's 100 ms and 20 ms at 100 Hz).
     static constexpr uint32_t kStatusPeriodTicks = 10;

@@ -58,10 +58,11 @@ enum class Kind : uint8_t {
     TelemetryFollow = 22,
     TelemetryMotion = 23,
     TelemetryPosture = 24,
+    TelemetryRateCmd = 25,
 };
-inline constexpr int kKindCount = 25;
-inline constexpr int kMessageCount = 34;
-inline constexpr int kSignalCount = 89;
+inline constexpr int kKindCount = 26;
+inline constexpr int kMessageCount = 38;
+inline constexpr int kSignalCount = 92;
 inline constexpr int kMaxSignalsPerMessage = 8;
 
 // CAN IDs by frame name.
@@ -100,6 +101,10 @@ inline constexpr uint16_t FirmwareAuthSession = 0x403;
 inline constexpr uint16_t TelemetryFollow = 0x410;
 inline constexpr uint16_t TelemetryMotion = 0x411;
 inline constexpr uint16_t TelemetryPosture = 0x412;
+inline constexpr uint16_t TelemetryRateCmd_FL = 0x413;
+inline constexpr uint16_t TelemetryRateCmd_FR = 0x414;
+inline constexpr uint16_t TelemetryRateCmd_RL = 0x415;
+inline constexpr uint16_t TelemetryRateCmd_RR = 0x416;
 }  // namespace can_id
 
 // name, unit, start bit, length, signed, type, raw min, raw max,
@@ -194,6 +199,9 @@ inline constexpr SignalSpec kSignals[kSignalCount] = {
     {"wheel_x_FR", "m", 28, 12, true, SignalType::Q16, -2048, 2047, 549755814, 24, 1048576000, 35, 0},
     {"wheel_x_RL", "m", 40, 12, true, SignalType::Q16, -2048, 2047, 549755814, 24, 1048576000, 35, 0},
     {"wheel_x_RR", "m", 52, 12, true, SignalType::Q16, -2048, 2047, 549755814, 24, 1048576000, 35, 0},
+    {"rate_cmd_hip", "rad/s", 0, 16, true, SignalType::Q16, -32768, 32767, 549755814, 23, 1048576000, 36, 0},
+    {"rate_cmd_knee", "rad/s", 16, 16, true, SignalType::Q16, -32768, 32767, 549755814, 23, 1048576000, 36, 0},
+    {"rate_cmd_wheel", "rad/s", 32, 16, true, SignalType::Q16, -32768, 32767, 549755814, 23, 1048576000, 36, 0},
 };
 
 // Sorted by CAN ID. name, id, dlc, e2e, feeds watchdog, authenticated, period ms (0 = event),
@@ -233,11 +241,15 @@ inline constexpr MessageSpec kMessages[kMessageCount] = {
     {"TelemetryFollow", 0x410, 8, false, false, false, 20, 22, 0, MessageClass::Report, 0, 0x0080, 76, 4},
     {"TelemetryMotion", 0x411, 8, false, false, false, 20, 23, 0, MessageClass::Report, 0, 0x0080, 80, 4},
     {"TelemetryPosture", 0x412, 8, false, false, false, 20, 24, 0, MessageClass::Report, 0, 0x0080, 84, 5},
+    {"TelemetryRateCmd_FL", 0x413, 6, false, false, false, 20, 25, 0, MessageClass::Report, 0, 0x0080, 89, 3},
+    {"TelemetryRateCmd_FR", 0x414, 6, false, false, false, 20, 25, 1, MessageClass::Report, 0, 0x0080, 89, 3},
+    {"TelemetryRateCmd_RL", 0x415, 6, false, false, false, 20, 25, 2, MessageClass::Report, 0, 0x0080, 89, 3},
+    {"TelemetryRateCmd_RR", 0x416, 6, false, false, false, 20, 25, 3, MessageClass::Report, 0, 0x0080, 89, 3},
 };
 
 // Index in kMessages of each kind's first instance, and its number of instances.
-inline constexpr uint8_t kKindFirstMessage[kKindCount] = {0, 1, 5, 9, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33};
-inline constexpr uint8_t kKindInstanceCount[kKindCount] = {1, 4, 4, 4, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+inline constexpr uint8_t kKindFirstMessage[kKindCount] = {0, 1, 5, 9, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34};
+inline constexpr uint8_t kKindInstanceCount[kKindCount] = {1, 4, 4, 4, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 4};
 
 static_assert(static_cast<int>(::mht::ModeRequest::Idle) == 1, "catalogue enum ModeRequest differs from the C++ enum");
 static_assert(static_cast<int>(::mht::ModeRequest::Posture) == 2, "catalogue enum ModeRequest differs from the C++ enum");
@@ -846,8 +858,27 @@ constexpr void unpack(const SignalValues& v, TelemetryPostureMsg& m) {
     m.wheel_x[3] = Q16::from_raw(v.value[4]);
 }
 
+// TelemetryRateCmd: Desired joint rates of one leg: the posture law's hip and knee rates, the wheel's rolling and drive rates summed; the joint PID's setpoint.
+struct TelemetryRateCmdMsg {
+    Q16 rate_cmd[3]{};  // rad/s, desired joint rate (sign as the joint angle) [hip, knee, wheel]
+};
+template <>
+struct KindOf<TelemetryRateCmdMsg> {
+    static constexpr Kind value = Kind::TelemetryRateCmd;
+};
+constexpr void pack(const TelemetryRateCmdMsg& m, SignalValues& v) {
+    v.value[0] = m.rate_cmd[0].raw();
+    v.value[1] = m.rate_cmd[1].raw();
+    v.value[2] = m.rate_cmd[2].raw();
+}
+constexpr void unpack(const SignalValues& v, TelemetryRateCmdMsg& m) {
+    m.rate_cmd[0] = Q16::from_raw(v.value[0]);
+    m.rate_cmd[1] = Q16::from_raw(v.value[1]);
+    m.rate_cmd[2] = Q16::from_raw(v.value[2]);
+}
+
 // X-macro over every message struct, for code that must handle each kind.
-#define MHT_CAN_FOR_EACH_MSG(X) X(EstopMsg) X(JointVoltageCmdMsg) X(JointAnglesMsg) X(JointRatesMsg) X(ImuGyroMsg) X(ImuAccelMsg) X(LeaderMeasurementMsg) X(ModeRequestMsg) X(OperatorHeartbeatMsg) X(FormationSetpointMsg) X(PostureSetpointMsg) X(ParamWriteMsg) X(ParamReadMsg) X(ParamReadbackMsg) X(ParamSaveMsg) X(ParamSaveResultMsg) X(AuthTagMsg) X(KeyProvisionMsg) X(FirmwareStatusMsg) X(FirmwareRxErrorsMsg) X(FirmwareAuthErrorsMsg) X(FirmwareAuthSessionMsg) X(TelemetryFollowMsg) X(TelemetryMotionMsg) X(TelemetryPostureMsg)
+#define MHT_CAN_FOR_EACH_MSG(X) X(EstopMsg) X(JointVoltageCmdMsg) X(JointAnglesMsg) X(JointRatesMsg) X(ImuGyroMsg) X(ImuAccelMsg) X(LeaderMeasurementMsg) X(ModeRequestMsg) X(OperatorHeartbeatMsg) X(FormationSetpointMsg) X(PostureSetpointMsg) X(ParamWriteMsg) X(ParamReadMsg) X(ParamReadbackMsg) X(ParamSaveMsg) X(ParamSaveResultMsg) X(AuthTagMsg) X(KeyProvisionMsg) X(FirmwareStatusMsg) X(FirmwareRxErrorsMsg) X(FirmwareAuthErrorsMsg) X(FirmwareAuthSessionMsg) X(TelemetryFollowMsg) X(TelemetryMotionMsg) X(TelemetryPostureMsg) X(TelemetryRateCmdMsg)
 
 }  // namespace mht::can
 // clang-format on

@@ -163,6 +163,13 @@ void PlantNode::receive(const can::CanFrame& frame, uint32_t now_us) {
             for (int i = 0; i < kLegCount; ++i) outputs_.telemetry.posture.wheel_x[i] = m.wheel_x[i];
             break;
         }
+        case can::Kind::TelemetryRateCmd: {
+            can::TelemetryRateCmdMsg m;
+            r.read(m);
+            for (int k = 0; k < kJointsPerLeg; ++k)
+                outputs_.telemetry.joint_rate_cmd[r.instance * kJointsPerLeg + k] = m.rate_cmd[k];
+            break;
+        }
         default:
             break;
     }

@@ -64,8 +64,7 @@ public:
     static constexpr uint32_t kActuatorTimeoutUs = 50000;
     void expire_voltages(uint32_t now_us);
 
-    // Voltages, status and telemetry as last received (telemetry's joint_rate_cmd is not on
-    // the bus and stays 0).
+    // Voltages, status and telemetry (joint rate commands included) as last received.
     const StepOutputs<Q16>& outputs() const { return outputs_; }
     const can::RxErrorCounters& rx_errors() const { return rx_.errors(); }
 

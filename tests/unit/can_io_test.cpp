@@ -304,8 +304,37 @@ TEST(CanIo, OutputsAtTheirPeriodsVoltagesLastInLegOrder) {
     EXPECT_EQ(telemetry_frames, 10);  // 20 ms over 200 ms
     io.set_report_every_tick(true);
     CanFrame frames[CanIo::kMaxTxFrames];
-    // Status, rx errors, auth errors, auth session; telemetry; voltages.
-    EXPECT_EQ(io.make_frames(out, 0, frames, CanIo::kMaxTxFrames), 4 + 4 + 3);
+    // Status, rx errors, auth errors, auth session; telemetry (3 + a rate-command frame per
+    // leg); voltages.
+    EXPECT_EQ(io.make_frames(out, 0, frames, CanIo::kMaxTxFrames), 4 + 3 + 4 + 4);
+}
+
+}  // namespace
+
+namespace {
+
+// Every joint's rate command reaches the bus, one frame per leg (instance = leg), at the
+// telemetry's quantum (1 mrad/s); beyond the signal's range it is clamped, not wrapped.
+TEST(CanIo, TelemetryCarriesEveryJointsRateCommand) {
+    CanIo io;
+    io.set_report_every_tick(true);
+    StepOutputs<Q16> out;
+    for (int j = 0; j < kJointCount; ++j) out.telemetry.joint_rate_cmd[j] = q(0.37 * (j - 5) + 0.0004);
+    out.telemetry.joint_rate_cmd[11] = q(40.0);  // above the signal's 32.767 rad/s
+    CanFrame frames[CanIo::kMaxTxFrames];
+    const int n = io.make_frames(out, 0, frames, CanIo::kMaxTxFrames);
+    CanReceiver monitor(kAllNodes);
+    double got[kJointCount];
+    int legs_seen = 0;
+    for (const RxResult& g : decode_all(monitor, frames, n)) {
+        TelemetryRateCmdMsg m;
+        if (!g.read(m)) continue;
+        legs_seen |= 1 << g.instance;
+        for (int k = 0; k < kJointsPerLeg; ++k) got[g.instance * kJointsPerLeg + k] = m.rate_cmd[k].to_double();
+    }
+    ASSERT_EQ(legs_seen, 0x0F);
+    for (int j = 0; j < 11; ++j) EXPECT_NEAR(got[j], 0.37 * (j - 5) + 0.0004, 0.0005 + 1e-5) << j;
+    EXPECT_NEAR(got[11], 32.767, 1e-4);
 }
 
 }  // namespace

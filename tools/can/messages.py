@@ -335,4 +335,10 @@ MESSAGES = [
                  "estimated hip-axis height above the ground"),
              q16("wheel_x", 16, 12, True, "0.0005", "m", "-1.024", "1.0235",
                  "wheel centre x in the chassis frame", names=LEGS)]),
+    message("TelemetryRateCmd", 0x413, 6, "report", "FW", ["OPERATOR"], 20, False,
+            "Desired joint rates of one leg: the posture law's hip and knee rates, the wheel's "
+            "rolling and drive rates summed; the joint PID's setpoint.",
+            [q16("rate_cmd", 0, 16, True, "0.001", "rad/s", "-32.768", "32.767",
+                 "desired joint rate (sign as the joint angle)", names=JOINTS)],
+            instances=LEGS),
 ]
