@@ -25,6 +25,9 @@ add_library(mht_sim_core STATIC
     plant/calibration.cpp
     plant/chassis_contact.cpp
     plant/skid_steer_plant.cpp
+    plant/terrain_distance.cpp
+    plant/ground_truth.cpp
+    plant/kinematic_ground_truth.cpp
     scenario/json_locate.cpp
     scenario/leader_path.cpp
     scenario/scenario_json.cpp
@@ -48,17 +51,22 @@ target_link_libraries(mht_sim_hal PRIVATE mht_sim_core mht_host_warnings)
 add_executable(mht_sim app/mht_sim_main.cpp $<TARGET_OBJECTS:mht_sim_hal>)
 target_link_libraries(mht_sim PRIVATE mht_sim_core mht_firmware CLI11::CLI11 mht_host_warnings)
 
-# The globbed tests/unit/{plant,scenario}_*_test.cpp and tests/bench/sim_bench.cpp need the
-# simulator library; tests/CMakeLists.txt links only the firmware, so link it here once the
-# whole tree has been read (the test targets are created after this directory).
+# The globbed tests/unit/{plant,scenario,sim}_*_test.cpp and tests/bench/sim_bench.cpp need the
+# simulator library (sim_*: with the in-memory CAN bus too); tests/CMakeLists.txt links only the
+# firmware, so link it here once the whole tree has been read (the test targets are created
+# after this directory).
 function(mht_link_sim_tests)
     file(GLOB sim_tests ${PROJECT_SOURCE_DIR}/tests/unit/plant_*_test.cpp
                         ${PROJECT_SOURCE_DIR}/tests/unit/scenario_*_test.cpp
+                        ${PROJECT_SOURCE_DIR}/tests/unit/sim_*_test.cpp
                         ${PROJECT_SOURCE_DIR}/tests/bench/sim_bench.cpp)
     foreach(src ${sim_tests})
         get_filename_component(name ${src} NAME_WE)
         if(TARGET ${name})
             target_link_libraries(${name} PRIVATE mht_sim_core)
+            if(name MATCHES "^sim_")
+                target_link_libraries(${name} PRIVATE mht_can_host)
+            endif()
         endif()
     endforeach()
     if(TARGET sim_bench)

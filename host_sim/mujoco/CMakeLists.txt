@@ -13,7 +13,8 @@ add_library(mht_mujoco STATIC
     mujoco_model.cpp
     mujoco_calibration.cpp
     mjcf_model.cpp
-    mujoco_plant.cpp)
+    mujoco_plant.cpp
+    mujoco_ground_truth.cpp)
 target_include_directories(mht_mujoco PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mht_mujoco PUBLIC mht_sim_core mujoco::mujoco PRIVATE mht_host_warnings)
 

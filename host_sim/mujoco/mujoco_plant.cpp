@@ -23,12 +23,13 @@ bool is_wheel(size_t joint) { return joint % kJointsPerLeg == static_cast<size_t
 
 const char* const kThighNames[kLegCount] = {"FL_thigh", "FR_thigh", "RL_thigh", "RR_thigh"};
 const char* const kWheelNames[kLegCount] = {"FL_wheel", "FR_wheel", "RL_wheel", "RR_wheel"};
+const char* const kTyreNames[kLegCount] = {"FL_tyre", "FR_tyre", "RL_tyre", "RR_tyre"};  // meet the ground
 
 }  // namespace
 
 MujocoPlant::MujocoPlant(const MujocoCalibration& calibration, const RobotGeometry& geometry,
                          mht::sim::TerrainProfile terrain, const PostureSpec& initial_posture)
-    : calibration_(calibration), geometry_(geometry) {
+    : calibration_(calibration), geometry_(geometry), terrain_(terrain) {
     install_mujoco_error_handlers();
     MjcfSpec spec;
     spec.geometry = geometry_;
@@ -52,6 +53,7 @@ MujocoPlant::MujocoPlant(const MujocoCalibration& calibration, const RobotGeomet
     for (int leg = 0; leg < kLegCount; ++leg) {
         thigh_body_[static_cast<size_t>(leg)] = require_id(m, mjOBJ_BODY, kThighNames[leg]);
         wheel_body_[static_cast<size_t>(leg)] = require_id(m, mjOBJ_BODY, kWheelNames[leg]);
+        tyre_geom_[static_cast<size_t>(leg)] = require_id(m, mjOBJ_GEOM, kTyreNames[leg]);
     }
 
     // Initial pose: legs in the posture (same inverse as the kinematic plant), the chassis
@@ -155,8 +157,11 @@ void MujocoPlant::advance(double dt_s) {
 void MujocoPlant::refresh_state(double dt_s) {
     const mjModel* m = model_.get();
     mjData* d = data_.get();
-    // mj_step leaves positions integrated but xpos/xmat from before the integration.
+    // mj_step leaves positions integrated but xpos/xmat from before the integration. The
+    // body velocities (cvel) too: the ground truth reads them (mj_step recomputes all three).
     mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_comVel(m, d);
     const mjtNum* R = d->xmat + 9 * chassis_body_;  // row-major, columns = chassis axes in world
     const mjtNum* p = d->xpos + 3 * chassis_body_;
     PlantState& s = state_;

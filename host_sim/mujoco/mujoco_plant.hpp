@@ -51,6 +51,9 @@ public:
     const PlantState& state() const override { return state_; }
     std::array<Vec3, kLegCount> wheel_centres_chassis() const override;
     double posture_height_m() const override;
+    // mujoco_ground_truth.cpp: the chassis body's pose, the wheels' contacts from MuJoCo's
+    // contact list and their velocities from its kinematics.
+    mht::sim::GroundTruth ground_truth() const override;
     double wheel_separation_m() const override;
     ImuTruth imu_truth() const override;
     void set_leader_position(double x_m, double y_m) override;
@@ -68,6 +71,7 @@ private:
 
     MujocoCalibration calibration_;
     RobotGeometry geometry_;
+    mht::sim::TerrainProfile terrain_;  // what the model's terrain geoms were built from
     ModelPtr model_;
     DataPtr data_;
     WarningCounts warnings_;
@@ -76,7 +80,7 @@ private:
     int chassis_body_ = -1, leader_mocap_ = -1;
     int gyro_adr_ = -1, accel_adr_ = -1;
     std::array<int, kJointCount> qpos_adr_{}, dof_adr_{};
-    std::array<int, kLegCount> thigh_body_{}, wheel_body_{};
+    std::array<int, kLegCount> thigh_body_{}, wheel_body_{}, tyre_geom_{};
 
     PlantState state_;
     JointArray volts_{};

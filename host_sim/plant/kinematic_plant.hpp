@@ -5,6 +5,7 @@
 
 #include <utility>
 
+#include "host_sim/plant/kinematic_ground_truth.hpp"
 #include "host_sim/plant/plant.hpp"
 #include "host_sim/plant/skid_steer_plant.hpp"
 
@@ -20,6 +21,7 @@ public:
     const PlantState& state() const override { return plant_.state(); }
     std::array<Vec3, kLegCount> wheel_centres_chassis() const override { return plant_.wheel_centres_chassis(); }
     double posture_height_m() const override { return plant_.posture_height_m(); }
+    GroundTruth ground_truth() const override { return kinematic_ground_truth(plant_); }
     double wheel_separation_m() const override { return plant_.wheel_separation_m(); }
     ImuTruth imu_truth() const override { return plant_.imu_truth(); }
     bool jam_joint(int joint) override {

@@ -8,6 +8,7 @@
 
 #include "firmware/robot/conventions.hpp"
 #include "host_sim/plant/chassis_contact.hpp"
+#include "host_sim/plant/ground_truth.hpp"
 
 namespace mht::sim {
 
@@ -28,6 +29,9 @@ public:
     virtual std::array<Vec3, kLegCount> wheel_centres_chassis() const = 0;
     // Posture as the controller defines it (skid_steer_plant.hpp).
     virtual double posture_height_m() const = 0;
+    // The chassis pose above the terrain and the wheels' contacts, from the plant's own state
+    // (ground_truth.hpp): what the metrics and timeseries.csv record as true.
+    virtual GroundTruth ground_truth() const = 0;
     virtual double wheel_separation_m() const = 0;
     virtual ImuTruth imu_truth() const = 0;
 

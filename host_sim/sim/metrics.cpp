@@ -40,6 +40,15 @@ RunMetrics compute_metrics(const std::vector<SampleRow>& rows, const MetricsCont
         if (!m.reach_time_s && er <= ctx.range_band_m) m.reach_time_s = r.t_s;
         m.max_pitch_error_deg = std::max(m.max_pitch_error_deg, std::abs(r.pitch_deg - r.pitch_cmd_deg));
         m.max_roll_error_deg = std::max(m.max_roll_error_deg, std::abs(r.roll_deg - r.roll_cmd_deg));
+        m.max_height_error_m = std::max(m.max_height_error_m, std::abs(r.height_m - r.height_cmd_m));
+        m.max_pitch_estimate_error_deg =
+            std::max(m.max_pitch_estimate_error_deg, std::abs(r.pitch_est_deg - r.pitch_deg));
+        m.max_roll_estimate_error_deg = std::max(m.max_roll_estimate_error_deg, std::abs(r.roll_est_deg - r.roll_deg));
+        for (size_t w = 0; w < r.slip_long_mps.size(); ++w) {
+            // NaN (a wheel off the ground) never wins a comparison: std::max keeps the first.
+            m.max_slip_long_mps = std::max(m.max_slip_long_mps, std::abs(r.slip_long_mps[w]));
+            m.max_slip_lat_mps = std::max(m.max_slip_lat_mps, std::abs(r.slip_lat_mps[w]));
+        }
         if (!stop_sampled && r.t_s >= ctx.leader_stop_time_s) {
             m.range_error_at_leader_stop_m = r.range_error_m;
             stop_sampled = true;
@@ -85,11 +94,18 @@ RunMetrics compute_metrics(const std::vector<SampleRow>& rows, const MetricsCont
     }
 
     // Steady state: the last 5 s.
-    double sum_h = 0;
+    double sum_h = 0, sum_est = 0;
     size_t n_h = 0;
     for (const SampleRow& r : rows)
-        if (r.t_s >= last.t_s - 5.0 && r.t_s >= 0.0) sum_h += std::abs(r.height_m - r.height_cmd_m), ++n_h;
-    if (n_h > 0) m.height_error_ss_m = sum_h / static_cast<double>(n_h);
+        if (r.t_s >= last.t_s - 5.0 && r.t_s >= 0.0) {
+            sum_h += std::abs(r.height_m - r.height_cmd_m);
+            sum_est += std::abs(r.height_est_m - r.height_m);
+            ++n_h;
+        }
+    if (n_h > 0) {
+        m.height_error_ss_m = sum_h / static_cast<double>(n_h);
+        m.height_estimate_error_ss_m = sum_est / static_cast<double>(n_h);
+    }
     return m;
 }
 
@@ -132,6 +148,12 @@ nlohmann::json metrics_json(const RunMetrics& m, const nlohmann::json& run) {
     j["max_pitch_error_deg"] = m.max_pitch_error_deg;
     j["max_roll_error_deg"] = m.max_roll_error_deg;
     j["height_error_ss_m"] = m.height_error_ss_m;
+    j["max_height_error_m"] = m.max_height_error_m;
+    j["height_estimate_error_ss_m"] = m.height_estimate_error_ss_m;
+    j["max_pitch_estimate_error_deg"] = m.max_pitch_estimate_error_deg;
+    j["max_roll_estimate_error_deg"] = m.max_roll_estimate_error_deg;
+    j["max_slip_long_mps"] = m.max_slip_long_mps;
+    j["max_slip_lat_mps"] = m.max_slip_lat_mps;
     j["leader_stop_time_s"] = m.leader_stop_time_s;
     j["range_error_at_leader_stop_m"] = m.range_error_at_leader_stop_m;
     j["turn_rate_ratio"] = opt(m.turn_rate_ratio);

@@ -1,5 +1,7 @@
-// The figures of a run (DESIGN.md section 7), from the recorded rows. Every error is computed
-// from the plant's true poses. Times are manoeuvre times (0 = the end of the set-up).
+// The figures of a run (host_sim/README.md, "Metrics"), from the recorded rows. Every error is
+// computed from the plant's true poses and ground truth (pitch, roll, height: the plant's
+// ground_truth(), never the firmware's estimate); the *_estimate_error_* figures measure the
+// firmware's estimate against that truth. Times are manoeuvre times (0 = the end of the set-up).
 #pragma once
 
 #include <optional>
@@ -39,7 +41,14 @@ struct RunMetrics {
     double final_range_error_m = 0, final_bearing_error_deg = 0;
     double min_range_m = 0;  // over the whole run, set-up included
     double max_pitch_error_deg = 0, max_roll_error_deg = 0;  // over the manoeuvre
-    double height_error_ss_m = 0;  // mean |height error| over the last 5 s
+    double height_error_ss_m = 0;  // mean |true height - setpoint| over the last 5 s
+    double max_height_error_m = 0;  // max |true height - setpoint| over the manoeuvre
+    // The firmware's estimate (telemetry) against the truth: mean |height_est - height| over
+    // the last 5 s, max |pitch_est - pitch|, |roll_est - roll| over the manoeuvre.
+    double height_estimate_error_ss_m = 0;
+    double max_pitch_estimate_error_deg = 0, max_roll_estimate_error_deg = 0;
+    // Largest |slip velocity| of any wheel in contact over the manoeuvre, m/s.
+    double max_slip_long_mps = 0, max_slip_lat_mps = 0;
     double leader_stop_time_s = 0;
     double range_error_at_leader_stop_m = 0;
     // Turning: least-squares gain of the true yaw rate on the commanded omega_d while the

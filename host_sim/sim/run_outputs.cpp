@@ -41,7 +41,7 @@ void write_file(const fs::path& path, const std::string& content) {
 
 std::string timeseries_csv(const std::vector<SampleRow>& rows) {
     std::string out;
-    out.reserve(rows.size() * 700 + 2048);
+    out.reserve(rows.size() * 900 + 2048);
     out += "t,leader_x,leader_y,x,y,heading_deg,range_m,bearing_deg,range_meas_m,bearing_meas_deg,"
            "leader_age_ms,range_error_m,bearing_error_deg,v_cmd_mps,omega_cmd_dps,v_mps,omega_dps,"
            "pitch_deg,roll_deg,height_m,wheel_separation_m,pitch_cmd_deg,roll_cmd_deg,height_cmd_m,"
@@ -54,6 +54,11 @@ std::string timeseries_csv(const std::vector<SampleRow>& rows) {
             out += '_';
             out += kind;
         }
+    static constexpr const char* kLegNames[kLegCount] = {"FL", "FR", "RL", "RR"};
+    for (const char* kind : {"slip_long", "slip_lat"})
+        for (const char* leg : kLegNames) out += std::string(",") + kind + '_' + leg + "_mps";
+    for (const char* kind : {"contact_x", "contact_y", "contact_z"})
+        for (const char* leg : kLegNames) out += std::string(",") + kind + '_' + leg + "_m";
     out += '\n';
     for (const SampleRow& r : rows) {
         char buf[32];
@@ -75,6 +80,8 @@ std::string timeseries_csv(const std::vector<SampleRow>& rows) {
         for (double v : r.joint_rate_cmd) put(out, v);
         for (double v : r.joint_rate) put(out, v);
         for (double v : r.joint_voltage) put(out, v);
+        for (const auto* per_leg : {&r.slip_long_mps, &r.slip_lat_mps, &r.contact_x_m, &r.contact_y_m, &r.contact_z_m})
+            for (double v : *per_leg) put(out, v);
         out += '\n';
     }
     return out;

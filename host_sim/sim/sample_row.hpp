@@ -20,7 +20,10 @@ struct SampleRow {
     double range_error_m, bearing_error_deg;
     double v_cmd_mps, omega_cmd_dps;  // the leader-follower's v_xd, omega_d (telemetry)
     double v_mps, omega_dps;          // true
-    double pitch_deg, roll_deg, height_m, wheel_separation_m;  // true posture
+    // True posture: pitch, roll and height from the plant's ground truth
+    // (host_sim/plant/ground_truth.hpp: height along the terrain normal); the separation as the
+    // controller defines it, from the plant's legs.
+    double pitch_deg, roll_deg, height_m, wheel_separation_m;
     double pitch_cmd_deg, roll_cmd_deg, height_cmd_m, wheel_separation_cmd_m;
     double pitch_est_deg, roll_est_deg, height_est_m;  // the firmware's estimate
     double e_x_m, e_y_m;  // telemetry, eqs. 5-6
@@ -31,6 +34,10 @@ struct SampleRow {
     std::array<double, kJointCount> joint_rate_cmd{};  // rad/s, telemetry
     std::array<double, kJointCount> joint_rate{};      // rad/s, true
     std::array<double, kJointCount> joint_voltage{};   // V, the step's output
+    // Per wheel FL FR RL RR, true: the contact's slip velocity (m/s; NaN off the ground) and
+    // the contact point (world, m).
+    std::array<double, kLegCount> slip_long_mps{}, slip_lat_mps{};
+    std::array<double, kLegCount> contact_x_m{}, contact_y_m{}, contact_z_m{};
 };
 
 }  // namespace mht::sim

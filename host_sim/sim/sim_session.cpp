@@ -176,9 +176,10 @@ void SimSession::take_outputs(const StepOutputs<Q16>& out, int firmware_bus_off_
     r.omega_cmd_dps = tel.omega_cmd.to_double() * kRadToDeg;
     r.v_mps = p.v_mps;
     r.omega_dps = p.omega_radps * kRadToDeg;
-    r.pitch_deg = p.attitude.pitch_rad * kRadToDeg;
-    r.roll_deg = p.attitude.roll_rad * kRadToDeg;
-    r.height_m = plant_->posture_height_m();
+    const GroundTruth truth = plant_->ground_truth();
+    r.pitch_deg = truth.pitch_rad * kRadToDeg;
+    r.roll_deg = truth.roll_rad * kRadToDeg;
+    r.height_m = truth.height_m;
     r.wheel_separation_m = plant_->wheel_separation_m();
     r.pitch_cmd_deg = s.posture.pitch_rad * kRadToDeg;
     r.roll_cmd_deg = s.posture.roll_rad * kRadToDeg;
@@ -197,6 +198,14 @@ void SimSession::take_outputs(const StepOutputs<Q16>& out, int firmware_bus_off_
         r.joint_rate_cmd[j] = tel.joint_rate_cmd[j].to_double();
         r.joint_rate[j] = p.qdot[j];
         r.joint_voltage[j] = volts[j];
+    }
+    for (size_t i = 0; i < static_cast<size_t>(kLegCount); ++i) {
+        const WheelTruth& w = truth.wheels[i];
+        r.slip_long_mps[i] = w.slip_long_mps;
+        r.slip_lat_mps[i] = w.slip_lat_mps;
+        r.contact_x_m[i] = w.contact_world.x;
+        r.contact_y_m[i] = w.contact_world.y;
+        r.contact_z_m[i] = w.contact_world.z;
     }
     rows_.push_back(r);
 }
