@@ -25,7 +25,7 @@ mht::sim::GroundTruth MujocoPlant::ground_truth() const {
     mht::sim::GroundTruth t;
     const mjtNum* c = d->xpos + 3 * chassis_body_;
     t.centre_world = {c[0], c[1], c[2]};
-    const mht::sim::TerrainFoot foot = mht::sim::nearest_terrain_point(field, t.centre_world);
+    const mht::sim::TerrainFoot foot = field.nearest_point(t.centre_world);
     t.foot_world = foot.point;
     t.height_m = foot.distance_m;
     t.pitch_rad = state_.attitude.pitch_rad;
@@ -35,7 +35,7 @@ mht::sim::GroundTruth MujocoPlant::ground_truth() const {
         const int body = wheel_body_[leg];
         const mjtNum* w = d->xpos + 3 * body;
         const Vec3 centre{w[0], w[1], w[2]};
-        const mht::sim::TerrainFoot contact = mht::sim::nearest_terrain_point(field, centre);
+        const mht::sim::TerrainFoot contact = field.nearest_point(centre);
         mht::sim::WheelTruth& wt = t.wheels[leg];
         wt.contact_world = contact.point;
         wt.normal = contact.normal;

@@ -14,7 +14,7 @@ GroundTruth kinematic_ground_truth(const SkidSteerPlant& plant) {
     const ProfileHeightField field(plant.terrain());
     GroundTruth t;
     t.centre_world = {s.x_m, s.y_m, s.attitude.height_m};
-    const TerrainFoot foot = nearest_terrain_point(field, t.centre_world);
+    const TerrainFoot foot = field.nearest_point(t.centre_world);
     t.foot_world = foot.point;
     t.height_m = foot.distance_m;
     t.pitch_rad = s.attitude.pitch_rad;
@@ -25,7 +25,7 @@ GroundTruth kinematic_ground_truth(const SkidSteerPlant& plant) {
         const size_t li = static_cast<size_t>(leg);
         const size_t hip = 3 * li, knee = hip + 1, wheel = hip + 2;
         const Vec3 centre = chassis_to_world(centres[li], s.x_m, s.y_m, s.heading_rad, s.attitude);
-        const TerrainFoot contact = nearest_terrain_point(field, centre);
+        const TerrainFoot contact = field.nearest_point(centre);
         WheelTruth& w = t.wheels[li];
         w.contact_world = contact.point;
         w.normal = contact.normal;

@@ -2,66 +2,110 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace mht::sim {
 
 namespace {
 
-constexpr int kDiscSteps = 4;         // samples per disc radius, at least
+constexpr int kDiscSteps = 16;         // grid samples per disc radius, at least
+constexpr int kMaxStarts = 8;          // refined grid minima
 constexpr double kResolutionM = 1e-5;  // compass search stops below this step
-constexpr int kMaxMoves = 10000;       // a bound for the search, never reached on a sane field
+constexpr int kMaxMoves = 10000;       // a bound for one search, never reached on a sane field
+
+TerrainFoot foot_at(const Vec3& p, double u, double v, double z, double distance) {
+    TerrainFoot f;
+    f.point = {u, v, z};
+    f.distance_m = distance;
+    if (distance > 0.0) f.normal = {(p.x - u) / distance, (p.y - v) / distance, (p.z - z) / distance};
+    return f;
+}
+
+struct Sample {
+    double d2, u, v;
+};
 
 }  // namespace
 
-TerrainFoot nearest_terrain_point(const HeightField& terrain, const Vec3& p) {
+TerrainFoot HeightField::nearest_point(const Vec3& p) const { return search_nearest_terrain_point(*this, p); }
+
+TerrainFoot search_nearest_terrain_point(const HeightField& terrain, const Vec3& p) {
     const double below = terrain.height_at(p.x, p.y);
     const double vertical = p.z - below;
-    TerrainFoot foot;
-    foot.point = {p.x, p.y, below};
-    foot.distance_m = vertical;
-    if (!(vertical > 0.0)) return foot;
+    if (!(vertical > 0.0)) return foot_at(p, p.x, p.y, below, vertical);
 
-    // Squared distance from p to the terrain point over (u, v).
     auto dist2 = [&](double u, double v) {
         const double dz = p.z - terrain.height_at(u, v);
         return (u - p.x) * (u - p.x) + (v - p.y) * (v - p.y) + dz * dz;
     };
-    // Any point farther than `vertical` horizontally is farther than the one straight below.
+    // The disc's grid, (2n+1)^2 with the corners outside the disc never better than straight below.
     const double step = std::min(vertical / kDiscSteps, 0.5 * terrain.feature_size_m());
     const int n = static_cast<int>(std::ceil(vertical / step));
-    double best_u = p.x, best_v = p.y, best = vertical * vertical;
+    const int side = 2 * n + 1;
+    std::vector<double> grid(static_cast<size_t>(side) * static_cast<size_t>(side));
+    auto at = [&](int i, int j) -> double& { return grid[static_cast<size_t>((i + n) * side + (j + n))]; };
+    for (int i = -n; i <= n; ++i)
+        for (int j = -n; j <= n; ++j)
+            at(i, j) = i * i + j * j > n * n ? vertical * vertical * 4.0 : dist2(p.x + i * step, p.y + j * step);
+    std::vector<Sample> starts;
     for (int i = -n; i <= n; ++i)
         for (int j = -n; j <= n; ++j) {
-            if (i * i + j * j > n * n) continue;
-            const double u = p.x + i * step, v = p.y + j * step;
-            const double d = dist2(u, v);
-            if (d < best) best = d, best_u = u, best_v = v;
+            const double d = at(i, j);
+            bool minimum = true;
+            for (int di = -1; di <= 1 && minimum; ++di)
+                for (int dj = -1; dj <= 1 && minimum; ++dj) {
+                    const int a = i + di, b = j + dj;
+                    if ((di != 0 || dj != 0) && a >= -n && a <= n && b >= -n && b <= n && at(a, b) < d) minimum = false;
+                }
+            if (minimum) starts.push_back({d, p.x + i * step, p.y + j * step});
         }
+    std::sort(starts.begin(), starts.end(), [](const Sample& a, const Sample& b) { return a.d2 < b.d2; });
+    if (starts.size() > static_cast<size_t>(kMaxStarts)) starts.resize(static_cast<size_t>(kMaxStarts));
+
     // Compass search in eight directions (diagonals too: an edge of a map may run diagonally).
     static constexpr double kDirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
                                            {M_SQRT1_2, M_SQRT1_2}, {-M_SQRT1_2, M_SQRT1_2},
                                            {M_SQRT1_2, -M_SQRT1_2}, {-M_SQRT1_2, -M_SQRT1_2}};
-    double s = step;
-    for (int moves = 0; s > kResolutionM && moves < kMaxMoves; ++moves) {
-        bool moved = false;
-        for (const auto& d : kDirs) {
-            const double u = best_u + s * d[0], v = best_v + s * d[1];
-            const double value = dist2(u, v);
-            if (value < best) {
-                best = value, best_u = u, best_v = v;
-                moved = true;
-                break;
+    Sample best{vertical * vertical, p.x, p.y};
+    for (Sample s : starts) {
+        double h = step;
+        for (int moves = 0; h > kResolutionM && moves < kMaxMoves; ++moves) {
+            bool moved = false;
+            for (const auto& d : kDirs) {
+                const double u = s.u + h * d[0], v = s.v + h * d[1];
+                const double value = dist2(u, v);
+                if (value < s.d2) {
+                    s = {value, u, v};
+                    moved = true;
+                    break;
+                }
             }
+            if (!moved) h *= 0.5;
         }
-        if (!moved) s *= 0.5;
+        if (s.d2 < best.d2) best = s;
     }
-    foot.point = {best_u, best_v, terrain.height_at(best_u, best_v)};
-    foot.distance_m = std::sqrt(best);
-    if (foot.distance_m > 0.0) {
-        foot.normal = {(p.x - foot.point.x) / foot.distance_m, (p.y - foot.point.y) / foot.distance_m,
-                       (p.z - foot.point.z) / foot.distance_m};
+    return foot_at(p, best.u, best.v, terrain.height_at(best.u, best.v), std::sqrt(best.d2));
+}
+
+TerrainFoot ProfileHeightField::nearest_point(const Vec3& p) const {
+    const double below = profile_.height_at(p.x);
+    if (!(p.z - below > 0.0)) return foot_at(p, p.x, p.y, below, p.z - below);
+    const auto& v = profile_.vertices();
+    if (v.empty()) return foot_at(p, p.x, p.y, 0.0, p.z);
+    // In the XZ plane through p (moving across Y only adds distance).
+    double best_x = std::min(p.x, v.front().x_m), best_z = v.front().z_m;  // the flat before
+    double best = std::hypot(p.x - best_x, p.z - best_z);
+    auto consider = [&](double x, double z) {
+        const double d = std::hypot(p.x - x, p.z - z);
+        if (d < best) best = d, best_x = x, best_z = z;
+    };
+    consider(std::max(p.x, v.back().x_m), v.back().z_m);  // the flat after
+    for (size_t i = 0; i + 1 < v.size(); ++i) {
+        const double dx = v[i + 1].x_m - v[i].x_m, dz = v[i + 1].z_m - v[i].z_m;
+        const double s = std::clamp(((p.x - v[i].x_m) * dx + (p.z - v[i].z_m) * dz) / (dx * dx + dz * dz), 0.0, 1.0);
+        consider(v[i].x_m + s * dx, v[i].z_m + s * dz);
     }
-    return foot;
+    return foot_at(p, best_x, p.y, best_z, best);
 }
 
 }  // namespace mht::sim

@@ -1,27 +1,18 @@
-// The terrain point nearest a point in space: how far a chassis or a wheel centre is from the
-// ground, measured along the terrain normal, on any height field.
+// The numeric nearest terrain point of any height field (height_field.hpp's default).
 //
-// The nearest point F of the surface to P is where the terrain normal passes through P (on a
-// smooth patch; at an edge, P lies in the edge's cone of normals), so |P - F| is P's height
-// above the terrain along its normal: on a plane the perpendicular distance, and continuous as
-// P passes over an edge (where "the normal under P" would jump).
+// The nearest point lies within the vertical distance d of the point straight below, so the
+// search samples that disc on a grid of step h = min(d / 16, feature / 2), then refines every
+// grid sample that is a local minimum of its 3x3 neighbourhood (the best eight) by a compass
+// search to < 10 um steps (distance error ~1e-10 m on a smooth patch). Its limit: a basin
+// narrower than the grid can be missed; the worst case is a concave edge (the foot of a ramp),
+// where the miss is at most ~h^2 (1 + s^2) / (8 d), s the steeper slope: < 0.1 mm at
+// d = 0.4 m and 45 deg. Cost: ~800 samples plus ~150 per refined start.
 #pragma once
 
-#include "host_sim/plant/chassis_contact.hpp"
 #include "host_sim/plant/height_field.hpp"
 
 namespace mht::sim {
 
-struct TerrainFoot {
-    Vec3 point{};                // the terrain point nearest the query point
-    Vec3 normal{0.0, 0.0, 1.0};  // unit, from `point` towards the query point
-    double distance_m = 0.0;     // |query - point|; negative (straight down) if below the terrain
-};
-
-// Samples the disc in which the nearest point must lie (within the vertical distance of the
-// point straight below), at the field's feature size or finer, then refines the best sample by
-// a compass search to < 1 um. A point at or below the terrain gets the point straight below,
-// a vertical normal and the (non-positive) vertical distance.
-TerrainFoot nearest_terrain_point(const HeightField& terrain, const Vec3& p);
+TerrainFoot search_nearest_terrain_point(const HeightField& terrain, const Vec3& p);
 
 }  // namespace mht::sim
