@@ -23,7 +23,6 @@ bool is_wheel(size_t joint) { return joint % kJointsPerLeg == static_cast<size_t
 
 const char* const kThighNames[kLegCount] = {"FL_thigh", "FR_thigh", "RL_thigh", "RR_thigh"};
 const char* const kWheelNames[kLegCount] = {"FL_wheel", "FR_wheel", "RL_wheel", "RR_wheel"};
-const char* const kTyreNames[kLegCount] = {"FL_tyre", "FR_tyre", "RL_tyre", "RR_tyre"};  // meet the ground
 
 }  // namespace
 
@@ -53,7 +52,6 @@ MujocoPlant::MujocoPlant(const MujocoCalibration& calibration, const RobotGeomet
     for (int leg = 0; leg < kLegCount; ++leg) {
         thigh_body_[static_cast<size_t>(leg)] = require_id(m, mjOBJ_BODY, kThighNames[leg]);
         wheel_body_[static_cast<size_t>(leg)] = require_id(m, mjOBJ_BODY, kWheelNames[leg]);
-        tyre_geom_[static_cast<size_t>(leg)] = require_id(m, mjOBJ_GEOM, kTyreNames[leg]);
     }
 
     // Initial pose: legs in the posture (same inverse as the kinematic plant), the chassis
@@ -87,6 +85,7 @@ MujocoPlant::MujocoPlant(const MujocoCalibration& calibration, const RobotGeomet
     d->qpos[free_adr + 6] = -std::sin(hp) * std::sin(hr);
     const int settle_steps = static_cast<int>(std::lround(calibration_.settle_s / calibration_.timestep_s));
     for (int i = 0; i < settle_steps; ++i) step_once(calibration_.timestep_s);
+    sample_slip();
     d->time = 0.0;
     refresh_state(0.0);
     state_.accel_mps2 = 0.0;
@@ -150,18 +149,18 @@ void MujocoPlant::advance(double dt_s) {
     const double nominal = calibration_.timestep_s;
     const int steps = std::max(1, static_cast<int>(std::ceil(dt_s / nominal - 1e-9)));
     const double h = dt_s / steps;
-    for (int i = 0; i < steps; ++i) step_once(h);
+    for (int i = 0; i < steps; ++i) {
+        step_once(h);
+        sample_slip();
+    }
     refresh_state(dt_s);
 }
 
 void MujocoPlant::refresh_state(double dt_s) {
     const mjModel* m = model_.get();
     mjData* d = data_.get();
-    // mj_step leaves positions integrated but xpos/xmat from before the integration. The
-    // body velocities (cvel) too: the ground truth reads them (mj_step recomputes all three).
+    // mj_step leaves positions integrated but xpos/xmat from before the integration.
     mj_kinematics(m, d);
-    mj_comPos(m, d);
-    mj_comVel(m, d);
     const mjtNum* R = d->xmat + 9 * chassis_body_;  // row-major, columns = chassis axes in world
     const mjtNum* p = d->xpos + 3 * chassis_body_;
     PlantState& s = state_;

@@ -51,8 +51,9 @@ public:
     const PlantState& state() const override { return state_; }
     std::array<Vec3, kLegCount> wheel_centres_chassis() const override;
     double posture_height_m() const override;
-    // mujoco_ground_truth.cpp: the chassis body's pose, the wheels' contacts from MuJoCo's
-    // contact list and their velocities from its kinematics.
+    // mujoco_ground_truth.cpp: the chassis body's pose, the wheels' contacts, and their slip
+    // velocities from MuJoCo's kinematics, averaged over the last 10 steps as the IMU is (the
+    // soft contact makes a wheel's slip oscillate at ~100 Hz: a dragged wheel's by +-0.06 m/s).
     mht::sim::GroundTruth ground_truth() const override;
     double wheel_separation_m() const override;
     ImuTruth imu_truth() const override;
@@ -68,6 +69,9 @@ private:
     void step_once(double h);
     void refresh_state(double dt_s);
     void require_usable() const;
+    // The wheels' slip at the state mj_step just used (its kinematics and velocities agree),
+    // into the slip ring (mujoco_ground_truth.cpp).
+    void sample_slip();
 
     MujocoCalibration calibration_;
     RobotGeometry geometry_;
@@ -80,7 +84,7 @@ private:
     int chassis_body_ = -1, leader_mocap_ = -1;
     int gyro_adr_ = -1, accel_adr_ = -1;
     std::array<int, kJointCount> qpos_adr_{}, dof_adr_{};
-    std::array<int, kLegCount> thigh_body_{}, wheel_body_{}, tyre_geom_{};
+    std::array<int, kLegCount> thigh_body_{}, wheel_body_{};
 
     PlantState state_;
     JointArray volts_{};
@@ -90,6 +94,9 @@ private:
     static constexpr int kImuWindow = 10;
     std::array<std::array<double, 6>, kImuWindow> imu_ring_{};
     int imu_next_ = 0, imu_count_ = 0;
+    // The last kImuWindow steps' slip per wheel (longitudinal, lateral; NaN off the ground).
+    std::array<std::array<double, 2 * kLegCount>, kImuWindow> slip_ring_{};
+    int slip_next_ = 0, slip_count_ = 0;
 };
 
 }  // namespace mht::mujoco

@@ -14,7 +14,8 @@
 //            direction (axle x normal; positive = the contact slides forward, the wheel
 //            spinning slower than it rolls; negative = drive slip), lateral along normal x
 //            longitudinal (positive = sliding to the wheel's left). NaN when the wheel is off
-//            the ground.
+//            the ground: its tyre more than kWheelContactToleranceM above the terrain (the
+//            kinematic plant loads every wheel, so there none ever is).
 #pragma once
 
 #include <array>
@@ -24,6 +25,8 @@
 #include "host_sim/plant/chassis_contact.hpp"
 
 namespace mht::sim {
+
+inline constexpr double kWheelContactToleranceM = 0.001;
 
 struct WheelTruth {
     Vec3 contact_world{};        // terrain point under the wheel (nearest its centre)
