@@ -16,11 +16,17 @@ TEST(PaperRamp, ReachesTheRangeAndHoldsThePosture) {
     const nlohmann::json m = read_metrics(r);
     ASSERT_FALSE(m["reach_time_s"].is_null());
     std::printf("ramp/physical: reach %.2f s (paper 9), max pitch error %.2f deg (paper 3), "
-                "height error %.4f m (paper 0.004), max roll error %.2f deg (paper 0)\n",
+                "height error %.4f m (paper 0.004; the firmware's estimate is %.4f m off the truth), "
+                "max roll error %.2f deg (paper 0)\n",
                 m["reach_time_s"].get<double>(), m["max_pitch_error_deg"].get<double>(),
-                m["height_error_ss_m"].get<double>(), m["max_roll_error_deg"].get<double>());
+                m["height_error_ss_m"].get<double>(), m["height_estimate_error_ss_m"].get<double>(),
+                m["max_roll_error_deg"].get<double>());
     EXPECT_LE(m["reach_time_s"].get<double>(), 9.0);
     EXPECT_LE(m["max_pitch_error_deg"].get<double>(), 3.0);
+    // The true height (along the terrain normal under the chassis centre, host_sim/README.md
+    // "Ground truth"), against the paper's 0.004 m. At the end the robot straddles the ramp's
+    // top edge (front wheels on the platform, rear ones on the slope), where the posture law,
+    // which holds the mean contact depth, leaves the centre lower than the setpoint.
     EXPECT_LE(m["height_error_ss_m"].get<double>(), 0.004);
     EXPECT_LE(m["max_roll_error_deg"].get<double>(), 0.5);
     EXPECT_LE(std::abs(m["final_range_error_m"].get<double>()), 0.05);
