@@ -25,6 +25,7 @@ add_library(mht_sim_core STATIC
     plant/calibration.cpp
     plant/chassis_contact.cpp
     plant/skid_steer_plant.cpp
+    plant/height_field.cpp
     plant/terrain_distance.cpp
     plant/ground_truth.cpp
     plant/kinematic_ground_truth.cpp

@@ -21,6 +21,9 @@ struct TerrainFoot {
     double distance_m = 0.0;     // |query - point|; negative (straight down) if below the terrain
 };
 
+// The foot at terrain point (u, v, z), `distance` from p (the normal from it towards p).
+TerrainFoot foot_from(const Vec3& p, double u, double v, double z, double distance);
+
 class HeightField {
 public:
     virtual ~HeightField() = default;

@@ -13,26 +13,16 @@ constexpr int kMaxStarts = 8;          // refined grid minima
 constexpr double kResolutionM = 1e-5;  // compass search stops below this step
 constexpr int kMaxMoves = 10000;       // a bound for one search, never reached on a sane field
 
-TerrainFoot foot_at(const Vec3& p, double u, double v, double z, double distance) {
-    TerrainFoot f;
-    f.point = {u, v, z};
-    f.distance_m = distance;
-    if (distance > 0.0) f.normal = {(p.x - u) / distance, (p.y - v) / distance, (p.z - z) / distance};
-    return f;
-}
-
 struct Sample {
     double d2, u, v;
 };
 
 }  // namespace
 
-TerrainFoot HeightField::nearest_point(const Vec3& p) const { return search_nearest_terrain_point(*this, p); }
-
 TerrainFoot search_nearest_terrain_point(const HeightField& terrain, const Vec3& p) {
     const double below = terrain.height_at(p.x, p.y);
     const double vertical = p.z - below;
-    if (!(vertical > 0.0)) return foot_at(p, p.x, p.y, below, vertical);
+    if (!(vertical > 0.0)) return foot_from(p, p.x, p.y, below, vertical);
 
     auto dist2 = [&](double u, double v) {
         const double dz = p.z - terrain.height_at(u, v);
@@ -84,28 +74,7 @@ TerrainFoot search_nearest_terrain_point(const HeightField& terrain, const Vec3&
         }
         if (s.d2 < best.d2) best = s;
     }
-    return foot_at(p, best.u, best.v, terrain.height_at(best.u, best.v), std::sqrt(best.d2));
-}
-
-TerrainFoot ProfileHeightField::nearest_point(const Vec3& p) const {
-    const double below = profile_.height_at(p.x);
-    if (!(p.z - below > 0.0)) return foot_at(p, p.x, p.y, below, p.z - below);
-    const auto& v = profile_.vertices();
-    if (v.empty()) return foot_at(p, p.x, p.y, 0.0, p.z);
-    // In the XZ plane through p (moving across Y only adds distance).
-    double best_x = std::min(p.x, v.front().x_m), best_z = v.front().z_m;  // the flat before
-    double best = std::hypot(p.x - best_x, p.z - best_z);
-    auto consider = [&](double x, double z) {
-        const double d = std::hypot(p.x - x, p.z - z);
-        if (d < best) best = d, best_x = x, best_z = z;
-    };
-    consider(std::max(p.x, v.back().x_m), v.back().z_m);  // the flat after
-    for (size_t i = 0; i + 1 < v.size(); ++i) {
-        const double dx = v[i + 1].x_m - v[i].x_m, dz = v[i + 1].z_m - v[i].z_m;
-        const double s = std::clamp(((p.x - v[i].x_m) * dx + (p.z - v[i].z_m) * dz) / (dx * dx + dz * dz), 0.0, 1.0);
-        consider(v[i].x_m + s * dx, v[i].z_m + s * dz);
-    }
-    return foot_at(p, best_x, p.y, best_z, best);
+    return foot_from(p, best.u, best.v, terrain.height_at(best.u, best.v), std::sqrt(best.d2));
 }
 
 }  // namespace mht::sim

@@ -1,4 +1,4 @@
-// The figures of a run (host_sim/README.md, "Metrics"), from the recorded rows. Every error is
+// The figures of a run (host_sim/README.md, "Metrics" and "Ground truth"), from the recorded rows. Every error is
 // computed from the plant's true poses and ground truth (pitch, roll, height: the plant's
 // ground_truth(), never the firmware's estimate); the *_estimate_error_* figures measure the
 // firmware's estimate against that truth. Times are manoeuvre times (0 = the end of the set-up).
