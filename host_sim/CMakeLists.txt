@@ -33,6 +33,7 @@ add_library(mht_sim_core STATIC
     sim/sim_session.cpp
     sim/metrics.cpp
     sim/run_outputs.cpp
+    sim/run_output_writer.cpp
     faults/fault_spec_parser.cpp
     faults/fault_plan.cpp
     faults/leader_fault_filter.cpp
@@ -69,6 +70,8 @@ endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL mht_link_sim_tests)
 
 # Closed-loop scenario tests (they run mht_sim and read metrics.json).
+add_subdirectory(cli)
+target_link_libraries(mht_sim PRIVATE mht_cli)
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/scenario ${CMAKE_BINARY_DIR}/tests/scenario)
 add_subdirectory(vision)
 

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "host_sim/cli/errors.hpp"
 #include "firmware/security/siphash.hpp"
 
 namespace mht::hostcan {
@@ -25,8 +26,8 @@ inline constexpr security::SipHashKey kDevelopmentKey{
 // The epoch the in-process run (mht_sim) uses: one boot, no flash.
 inline constexpr uint32_t kInProcessEpoch = 1;
 
-struct KeyFileError : std::runtime_error {
-    using std::runtime_error::runtime_error;
+struct KeyFileError : cli::BadInput {
+    using cli::BadInput::BadInput;
 };
 
 // Throws KeyFileError ("FILE: ...") on a missing file or a malformed key.

@@ -12,13 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "host_sim/cli/errors.hpp"
 #include "host_sim/faults/fault_spec.hpp"
 
 namespace mht::sim {
 
-class FaultSpecError : public std::runtime_error {
+class FaultSpecError : public cli::BadInput {
 public:
-    using std::runtime_error::runtime_error;
+    using cli::BadInput::BadInput;
 };
 
 FaultSpec parse_fault_spec(const std::string& text);

@@ -1,19 +1,11 @@
 #include "host_sim/sim/run_outputs.hpp"
 
-#include <unistd.h>
-
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <stdexcept>
-#include <system_error>
 
 namespace mht::sim {
 
 namespace {
-
-namespace fs = std::filesystem;
 
 void put(std::string& out, double v) {
     out.push_back(',');
@@ -30,19 +22,10 @@ void put_int(std::string& out, unsigned long v) {
     out.append(buf, res.ptr);
 }
 
-void write_file(const fs::path& path, const std::string& content) {
-    std::ofstream f(path, std::ios::binary | std::ios::trunc);
-    f.write(content.data(), static_cast<std::streamsize>(content.size()));
-    f.close();
-    if (!f) throw std::runtime_error("cannot write " + path.string());
-}
-
 }  // namespace
 
-std::string timeseries_csv(const std::vector<SampleRow>& rows) {
-    std::string out;
-    out.reserve(rows.size() * 700 + 2048);
-    out += "t,leader_x,leader_y,x,y,heading_deg,range_m,bearing_deg,range_meas_m,bearing_meas_deg,"
+std::string timeseries_header() {
+    std::string out = "t,leader_x,leader_y,x,y,heading_deg,range_m,bearing_deg,range_meas_m,bearing_meas_deg,"
            "leader_age_ms,range_error_m,bearing_error_deg,v_cmd_mps,omega_cmd_dps,v_mps,omega_dps,"
            "pitch_deg,roll_deg,height_m,wheel_separation_m,pitch_cmd_deg,roll_cmd_deg,height_cmd_m,"
            "wheel_separation_cmd_m,pitch_est_deg,roll_est_deg,height_est_m,e_x_m,e_y_m,mode,fault,"
@@ -55,7 +38,11 @@ std::string timeseries_csv(const std::vector<SampleRow>& rows) {
             out += kind;
         }
     out += '\n';
-    for (const SampleRow& r : rows) {
+    return out;
+}
+
+void append_timeseries_row(std::string& out, const SampleRow& r) {
+    {
         char buf[32];
         const auto res = std::to_chars(buf, buf + sizeof buf, r.t_s, std::chars_format::fixed, 2);
         out.append(buf, res.ptr);
@@ -77,28 +64,13 @@ std::string timeseries_csv(const std::vector<SampleRow>& rows) {
         for (double v : r.joint_voltage) put(out, v);
         out += '\n';
     }
-    return out;
 }
 
-void write_run_outputs(const std::string& dir, const std::vector<SampleRow>& rows,
-                       const nlohmann::json& metrics) {
-    const fs::path base(dir);
-    std::error_code ec;
-    fs::create_directories(base, ec);
-    if (ec) throw std::runtime_error("cannot create " + dir + ": " + ec.message());
-    const std::string tag = ".tmp." + std::to_string(::getpid());
-    const fs::path ts_tmp = base / ("timeseries.csv" + tag);
-    const fs::path m_tmp = base / ("metrics.json" + tag);
-    try {
-        write_file(ts_tmp, timeseries_csv(rows));
-        write_file(m_tmp, metrics.dump(2) + "\n");
-        fs::rename(ts_tmp, base / "timeseries.csv");
-        fs::rename(m_tmp, base / "metrics.json");
-    } catch (...) {
-        fs::remove(ts_tmp, ec);
-        fs::remove(m_tmp, ec);
-        throw;
-    }
+std::string timeseries_csv(const std::vector<SampleRow>& rows) {
+    std::string out = timeseries_header();
+    out.reserve(rows.size() * 700 + 2048);
+    for (const SampleRow& r : rows) append_timeseries_row(out, r);
+    return out;
 }
 
 }  // namespace mht::sim

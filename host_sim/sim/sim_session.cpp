@@ -43,6 +43,7 @@ SimSession::SimSession(SimConfig config)
 }
 
 double SimSession::session_time_s() const { return static_cast<double>(tick_) * kControlPeriodS; }
+double SimSession::total_time_s() const { return static_cast<double>(total_ticks_) * kControlPeriodS; }
 
 uint32_t SimSession::now_us() const {
     // Wraps modulo 2^32 like a board's timer.
@@ -199,6 +200,7 @@ void SimSession::take_outputs(const StepOutputs<Q16>& out, int firmware_bus_off_
         r.joint_voltage[j] = volts[j];
     }
     rows_.push_back(r);
+    if (row_hook_) row_hook_(rows_.back());
 }
 
 }  // namespace mht::sim

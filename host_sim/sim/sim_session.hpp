@@ -52,11 +52,16 @@ public:
     uint32_t now_us() const;
     void advance_tick();  // one control period of plant time
     bool running() const { return tick_ < total_ticks_; }
+    // Ends the run after the tick in progress (SIGINT): the rows so far are the run's.
+    void stop() { total_ticks_ = tick_; }
+    double total_time_s() const;  // set-up + manoeuvre, s (what stop() has not shortened)
     void fill_inputs(StepInputs<Q16>& in);
     // firmware_bus_off_count: FirmwareStatus.bus_off_count as the plant's node last read it.
     void take_outputs(const StepOutputs<Q16>& out, int firmware_bus_off_count = 0);
 
     // --- results ---
+    // Called with each sample as it is recorded (the program streams it to --out).
+    void set_row_hook(std::function<void(const SampleRow&)> hook) { row_hook_ = std::move(hook); }
     const std::vector<SampleRow>& rows() const { return rows_; }
     const SimConfig& config() const { return config_; }
     const Plant& plant() const { return *plant_; }
@@ -87,6 +92,7 @@ private:
     int64_t total_ticks_ = 0;
     int64_t follow_tick_ = 0;
     std::vector<SampleRow> rows_;
+    std::function<void(const SampleRow&)> row_hook_;
     // What this tick's inputs held, for the record.
     double meas_range_ = 0.0, meas_bearing_ = 0.0, meas_age_ = 0.0;
     bool meas_present_ = false;

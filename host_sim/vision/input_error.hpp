@@ -5,11 +5,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "host_sim/cli/errors.hpp"
+
 namespace mht::vision {
 
-class InputError : public std::runtime_error {
+class InputError : public cli::BadInput {
 public:
-    explicit InputError(const std::string& message) : std::runtime_error(message) {}
+    explicit InputError(const std::string& message) : cli::BadInput(message) {}
 };
 
 }  // namespace mht::vision
