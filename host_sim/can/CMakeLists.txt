@@ -11,10 +11,10 @@ target_link_libraries(mht_can_host PUBLIC mht_firmware mht_sim_core PRIVATE mht_
 add_library(mht_socketcan_hal OBJECT socketcan_hal.cpp)
 target_link_libraries(mht_socketcan_hal PRIVATE mht_can_host mht_flash_emulator mht_host_warnings)
 add_executable(mht_fw_host mht_fw_host_main.cpp $<TARGET_OBJECTS:mht_socketcan_hal>)
-target_link_libraries(mht_fw_host PRIVATE mht_can_host mht_flash_emulator mht_firmware CLI11::CLI11 mht_host_warnings)
+target_link_libraries(mht_fw_host PRIVATE mht_can_host mht_flash_emulator mht_firmware mht_cli mht_host_warnings)
 
 add_executable(mht_plant mht_plant_main.cpp)
-target_link_libraries(mht_plant PRIVATE mht_can_host mht_sim_core CLI11::CLI11 mht_host_warnings)
+target_link_libraries(mht_plant PRIVATE mht_can_host mht_sim_core mht_cli mht_host_warnings)
 # --plant mujoco as in mht_sim (host_sim/mujoco/plant_selection.hpp), when the build has MuJoCo.
 if(TARGET mht_mujoco)
     target_link_libraries(mht_plant PRIVATE mht_mujoco)
@@ -22,7 +22,7 @@ if(TARGET mht_mujoco)
 endif()
 
 add_executable(mht_ctl mht_ctl_main.cpp operator_console.cpp)
-target_link_libraries(mht_ctl PRIVATE mht_can_host mht_firmware CLI11::CLI11 mht_host_warnings)
+target_link_libraries(mht_ctl PRIVATE mht_can_host mht_firmware mht_cli mht_host_warnings)
 
 # HIL tests: each boots the vcan VM (tools/vcan-vm) and runs tests/hil/*.sh inside it. Once,
 # in the plain build (a sanitizer build's binaries would need their runtime in the guest).

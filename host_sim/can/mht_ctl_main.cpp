@@ -1,4 +1,4 @@
-// mht_ctl: the operator's command line on a CAN interface (DESIGN.md section 6).
+// mht_ctl: the operator's command line on a CAN interface (host_sim/can/README.md).
 //
 //   mht_ctl --can IFACE status                     mode, fault, limits, loop time, rx errors
 //   mht_ctl --can IFACE mode idle|posture|follow|reset
@@ -14,8 +14,8 @@
 // the simulator's firmware holds). Mode requests, setpoints, parameter writes and the
 // heartbeat are signed with it (host_sim/can/README.md); ESTOP needs no key.
 // The operator heartbeat goes out every 100 ms while mht_ctl runs. Exit status: 0; 1 when the
-// firmware did not answer or refused; 2 for bad input (unknown name, value out of range).
-#include <CLI/CLI.hpp>
+// firmware did not answer or refused; 2 for bad input (unknown name, value out of range, no
+// such interface). Every argument is checked before the bus is opened.
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -29,6 +29,7 @@
 #include "host_sim/can/command_key.hpp"
 #include "host_sim/can/operator_console.hpp"
 #include "host_sim/can/socketcan_bus.hpp"
+#include "host_sim/cli/front_door.hpp"
 
 namespace {
 
@@ -186,8 +187,8 @@ struct Setpoints {
     std::optional<int> turn_override;
 };
 
-int cmd_set(OperatorConsole& c, const Setpoints& s) {
-    const double d2r = M_PI / 180.0;
+// The setpoints' ranges and combinations: 0 when they can be sent, else the refusal's status.
+int check_setpoints(const Setpoints& s) {
     auto out_of = [](const char* what, double v, double lo, double hi, const char* unit) {
         char b[160];
         std::snprintf(b, sizeof b, "%s %g: out of range [%g, %g] %s", what, v, lo, hi, unit);
@@ -206,6 +207,14 @@ int cmd_set(OperatorConsole& c, const Setpoints& s) {
     if (posture && !(s.pitch_deg && s.roll_deg && s.height && s.separation))
         return bad_input("set: a posture setpoint needs all of --pitch --roll --height --separation");
     if (formation && !(s.range && s.bearing_deg)) return bad_input("set: a formation setpoint needs --range and --bearing");
+    return 0;
+}
+
+int cmd_set(OperatorConsole& c, const Setpoints& s) {
+    const double d2r = M_PI / 180.0;
+    if (const int refused = check_setpoints(s); refused != 0) return refused;
+    const bool formation = s.range || s.bearing_deg || s.turn_override;
+    const bool posture = s.pitch_deg || s.roll_deg || s.height || s.separation;
     if (formation) {
         FormationSetpointMsg f;
         f.range = Q16::from_double(*s.range);
@@ -353,10 +362,33 @@ int cmd_monitor(OperatorConsole& c, int count) {
 
 void on_signal(int) { OperatorConsole::request_stop(); }
 
+// What can be refused without the firmware, refused before the bus is opened (0 = go on).
+int check_arguments(const std::string& mode, bool set_parsed, const Setpoints& sp, bool param_parsed,
+                    const std::string& op, const std::string& name, const std::optional<double>& value) {
+    if (!mode.empty() && mode != "idle" && mode != "posture" && mode != "follow" && mode != "reset")
+        return bad_input("mode " + mode + ": expected idle, posture, follow or reset");
+    if (set_parsed) return check_setpoints(sp);
+    if (!param_parsed || op == "list" || op == "save" || op == "store") return 0;
+    if (op != "get" && op != "set") return bad_input("param " + op + ": expected get, set, list, save or store");
+    if (name.empty()) return bad_input("param " + op + ": needs a NAME (mht_ctl param list shows them)");
+    const int id = find_param_field<double>(name.c_str());
+    if (id < 0) return bad_input("param " + name + ": unknown parameter (mht_ctl param list shows them)");
+    const ParamField<double>& field = kParamFields<double>[id];
+    if (op == "set" && !value) return bad_input("param set " + name + ": needs a VALUE");
+    if (op == "set" && !(*value >= field.min && *value <= field.max)) {
+        char b[200];
+        std::snprintf(b, sizeof b, "param %s %g: out of range [%g, %g] %s", field.name, *value, field.min, field.max,
+                      field.unit);
+        return bad_input(b);
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"mht_ctl: operator console for the MHT firmware on a CAN interface"};
+    mht::cli::FrontDoor door("mht_ctl", "mht_ctl: operator console for the MHT firmware on a CAN interface");
+    CLI::App& app = door.app();
     app.require_subcommand(1);
     std::string iface, mode_name_arg, param_op, param_name, key_file;
     std::optional<double> param_value;
@@ -384,15 +416,12 @@ int main(int argc, char** argv) {
     monitor->add_option("--count", count, "stop after N lines (0 = until Ctrl-C)");
     CLI::App* provision = app.add_subcommand("provision", "write --key FILE into the robot (unprovisioned, or PROVISION strap set)");
     CLI::App* key_cmd = app.add_subcommand("key", "print the fingerprint of --key FILE");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        app.exit(e);
-        return 2;
-    }
+    return door.run(argc, argv, [&]() -> int {
     if (param->parsed() && param_op == "list") return cmd_param_list();
+    if (const int refused = check_arguments(mode_name_arg, set->parsed(), sp, param->parsed(), param_op, param_name,
+                                            param_value);
+        refused != 0)
+        return refused;
     security::SipHashKey key{};
     try {
         key = mht::hostcan::key_or_development(key_file);
@@ -425,4 +454,5 @@ int main(int argc, char** argv) {
     } catch (const mht::hostcan::CanError& e) {
         return bad_input(std::string("--can: ") + e.what());
     }
+    });
 }

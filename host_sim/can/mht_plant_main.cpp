@@ -18,8 +18,8 @@
 //   log times are simulated time.
 // realtime: the plant steps every 10 ms of the wall clock with the voltages it has (a real
 //   MCU on can0); log times are wall time since the start.
-// Exit status: 0 success, 2 bad input, 1 internal error or a firmware that stopped answering.
-#include <CLI/CLI.hpp>
+// Exit status: 0 success (also after SIGINT/SIGTERM: metrics.json says "interrupted": true),
+// 2 bad input, 1 a failed write, a firmware that stopped answering or an internal error.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -33,13 +33,16 @@
 #include "host_sim/can/candump_log.hpp"
 #include "host_sim/can/plant_node.hpp"
 #include "host_sim/can/socketcan_bus.hpp"
+#include "host_sim/cli/front_door.hpp"
+#include "host_sim/cli/progress.hpp"
+#include "host_sim/cli/stop_signals.hpp"
 #include "host_sim/faults/frame_loss.hpp"
 #include "host_sim/mujoco/plant_selection.hpp"
 #include "host_sim/scenario/input_error.hpp"
 #include "host_sim/app/run_options.hpp"
 #include "host_sim/scenario/scenario.hpp"
 #include "host_sim/sim/metrics.hpp"
-#include "host_sim/sim/run_outputs.hpp"
+#include "host_sim/sim/run_output_writer.hpp"
 #include "host_sim/sim/sim_session.hpp"
 
 namespace {
@@ -57,17 +60,12 @@ struct Options : RunOptions {
     std::string key;
 };
 
-int bad_input(const std::string& m) {
-    std::cerr << "mht_plant: " << m << "\n";
-    return 2;
-}
-
-int run(const Options& o) {
-    std::string error;
-    std::optional<SimConfig> built = build_run_config(o, error);
-    if (!built) return bad_input(error);
-    SimConfig config = std::move(*built);
+int run(cli::FrontDoor& door, const Options& o) {
+    auto bad_input = [&door](const std::string& m) { return door.refuse(m); };
+    std::string note;
+    SimConfig config = build_run_config(o, &note);
     if (const std::string e = select_plant(o.plant, config); !e.empty()) return bad_input(e);
+    if (!note.empty() && door.verbosity() != cli::Verbosity::Quiet) door.err() << "mht_plant: " << note << "\n";
     const Scenario& scenario = config.scenario;
     // In lockstep the firmware's tick waits for the plant's ImuAccel frame (fw_host.hpp) and
     // its clock is the tick count: a lost IMU frame stalls it and a silent bus stops its time.
@@ -83,12 +81,22 @@ int run(const Options& o) {
     } catch (const CanError& e) {
         return bad_input(std::string("--can: ") + e.what());
     }
-    if (!o.out.empty()) std::filesystem::create_directories(o.out);
+    const double total_s = config.scenario.setup_duration_s + config.scenario.duration_s;
+    std::unique_ptr<RunOutputWriter> writer;
+    if (!o.out.empty()) writer = std::make_unique<RunOutputWriter>(o.out, static_cast<size_t>(total_s / 0.01) + 1);
     const std::string log_path = !o.log.empty() ? o.log : (o.out.empty() ? "" : o.out + "/can.log");
     std::optional<CandumpLog> log;
     if (!log_path.empty()) log.emplace(log_path, o.can);
 
     SimSession session(config);
+    cli::Progress progress(door.err(), "mht_plant",
+                           door.verbosity() != cli::Verbosity::Quiet && cli::stderr_is_terminal(), total_s);
+    session.set_row_hook([&](const SampleRow& row) {
+        if (writer) writer->append(row);
+        progress.update(session.session_time_s());
+        if (cli::stop_requested()) session.stop();
+    });
+    cli::install_stop_signals();
     const bool lockstep = o.clock == "lockstep";
     PlantNode node(static_cast<int>(std::lround(config.heartbeat_period_s / kControlPeriodS)));
     try {
@@ -165,14 +173,17 @@ int run(const Options& o) {
         session.take_outputs(node.outputs(), node.firmware_bus_off_count());
     }
     const double wall = std::chrono::duration<double>(Clock::now() - run_start).count();
+    progress.finish();
 
     RunMetrics m = compute_metrics(session.rows(), {scenario.leader.last_stop_time_s()});
     m.sim_time_s = session.session_time_s();
     m.wall_time_s = wall;
     m.injected_faults = injected_faults(config);
     const nlohmann::json run_info = run_info_json(o, scenario);
-    const nlohmann::json metrics = metrics_json(m, run_info);
-    if (!o.out.empty()) write_run_outputs(o.out, session.rows(), metrics);
+    nlohmann::json metrics = metrics_json(m, run_info);
+    metrics["interrupted"] = cli::stop_requested();
+    if (writer) writer->finish(metrics);
+    if (door.verbosity() == cli::Verbosity::Quiet) return 0;
     std::printf("%s over %s (%s) seed %llu: max range err %.3f m, max bearing err %.1f deg, final %.3f m, "
                 "%lld ticks in %.2f s = %.1fx real time, plant rx rejected %u\n",
                 scenario.name.c_str(), o.can.c_str(), o.clock.c_str(), static_cast<unsigned long long>(o.seed),
@@ -184,34 +195,28 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"mht_plant: the virtual plant and sensors as CAN nodes around the MHT firmware"};
+    cli::FrontDoor door("mht_plant", "mht_plant: the virtual plant and sensors as CAN nodes around the MHT firmware");
+    CLI::App& app = door.app();
     Options o;
     app.add_option("--can", o.can, "CAN interface (vcan0, can0 ...)")->required();
     app.add_option("--clock", o.clock, "lockstep|realtime")->check(CLI::IsMember({"lockstep", "realtime"}));
     app.add_option("--log", o.log, "candump -L log of every frame (default DIR/can.log with --out)");
     app.add_option("--operator-silent-after", o.operator_silent_after_s,
                    "the operator's setpoints stop at this manoeuvre time, s (heartbeat loss)");
-    app.add_option("--firmware-timeout", o.firmware_timeout_s, "give up when the firmware is silent this long, s");
+    app.add_option("--firmware-timeout", o.firmware_timeout_s, "give up when the firmware is silent this long, s")
+        ->check(finite_above(0.0, 3600.0, "s"));
     app.add_option("--key", o.key, "the robot's command key file, 32 hex digits (default: the development key)");
     add_run_options(app, o, "write DIR/timeseries.csv, DIR/metrics.json and DIR/can.log");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        app.exit(e);
-        return 2;
-    }
-    try {
-        return run(o);
-    } catch (const InputError& e) {
-        return bad_input(e.what());
+    door.add_verbosity_flags();
+    return door.run(argc, argv, [&] {
 #ifdef MHT_WITH_MUJOCO
-    } catch (const mht::mujoco::MujocoError& e) {
-        return bad_input(std::string("--plant mujoco: ") + e.what());
+        try {
+            return run(door, o);
+        } catch (const mht::mujoco::MujocoError& e) {
+            throw cli::BadInput(std::string("--plant mujoco: ") + e.what());
+        }
+#else
+        return run(door, o);
 #endif
-    } catch (const std::exception& e) {
-        std::cerr << "mht_plant: internal error: " << e.what() << "\n";
-        return 1;
-    }
+    });
 }

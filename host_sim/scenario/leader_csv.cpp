@@ -1,5 +1,7 @@
 // Leader CSV: header row naming t, x, y (any order, extra columns ignored), then one row per
-// knot. Blank lines and lines starting with '#' are skipped.
+// knot. Blank lines and lines starting with '#' are skipped. Accepts what spreadsheets and
+// pandas write: a UTF-8 byte-order mark, fields in double quotes, CRLF line ends. An error
+// quotes at most kMaxEcho characters of the field it names.
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -13,6 +15,19 @@ namespace mht::sim {
 
 namespace {
 
+constexpr size_t kMaxEcho = 80;
+
+// A field as an error message quotes it: the first kMaxEcho characters and its length.
+std::string echo(const std::string& field) {
+    if (field.size() <= kMaxEcho) return "'" + field + "'";
+    return "'" + field.substr(0, kMaxEcho) + "...' (" + std::to_string(field.size()) + " characters)";
+}
+
+std::string unquote(const std::string& s) {
+    if (s.size() >= 2 && s.front() == '"' && s.back() == '"') return s.substr(1, s.size() - 2);
+    return s;
+}
+
 std::string trim(const std::string& s) {
     const size_t a = s.find_first_not_of(" \t\r");
     if (a == std::string::npos) return "";
@@ -24,7 +39,7 @@ std::vector<std::string> split(const std::string& line) {
     std::vector<std::string> out;
     std::stringstream ss(line);
     std::string field;
-    while (std::getline(ss, field, ',')) out.push_back(trim(field));
+    while (std::getline(ss, field, ',')) out.push_back(unquote(trim(field)));
     if (!line.empty() && line.back() == ',') out.push_back("");
     return out;
 }
@@ -32,7 +47,8 @@ std::vector<std::string> split(const std::string& line) {
 }  // namespace
 
 LeaderPath parse_leader_csv(const std::string& text, const std::string& source) {
-    std::stringstream in(text);
+    const bool bom = text.compare(0, 3, "\xEF\xBB\xBF") == 0;
+    std::stringstream in(bom ? text.substr(3) : text);
     std::string line;
     int line_no = 0;
     std::vector<std::string> header;
@@ -70,9 +86,9 @@ LeaderPath parse_leader_csv(const std::string& text, const std::string& source) 
             errno = 0;
             value[k] = std::strtod(f.c_str(), &end);
             if (end == f.c_str() || *end != '\0' || errno == ERANGE)
-                throw InputError(source, line_no, names[k], "'" + f + "' is not a number");
+                throw InputError(source, line_no, names[k], echo(f) + " is not a number");
             if (!std::isfinite(value[k]))
-                throw InputError(source, line_no, names[k], "'" + f + "' is not a finite number");
+                throw InputError(source, line_no, names[k], echo(f) + " is not a finite number");
         }
         if (!knots.empty() && !(value[0] > knots.back().t_s))
             throw InputError(source, line_no, "t", "time must increase (previous row: " +

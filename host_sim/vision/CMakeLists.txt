@@ -61,7 +61,7 @@ add_library(mht_vision STATIC
 target_include_directories(mht_vision PUBLIC ${MHT_ROOT})
 target_link_libraries(mht_vision
     PUBLIC mht_opencv nlohmann_json::nlohmann_json mht_firmware mht_can_host
-    PRIVATE CLI11::CLI11 mht_vision_warnings)
+    PRIVATE mht_cli mht_vision_warnings)
 
 add_executable(mht_tracker mht_tracker_main.cpp)
 target_link_libraries(mht_tracker PRIVATE mht_vision mht_vision_warnings)

@@ -1,6 +1,7 @@
 #include "host_sim/vision/range_calibration.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -51,7 +52,34 @@ RangeCalibration load_range_calibration(const std::string& path) {
     c.max_abs_residual_m = j.value("max_abs_residual_m", 0.0);
     c.max_abs_residual_percent = j.value("max_abs_residual_percent", 0.0);
     c.points = j.value("points", 0);
+    check_range_calibration(c, path);
     return c;
+}
+
+void check_range_calibration(const RangeCalibration& c, const std::string& source) {
+    if (!(std::isfinite(c.radius_min_px) && c.radius_min_px > 0 && std::isfinite(c.radius_max_px) &&
+          c.radius_max_px > c.radius_min_px))
+        throw InputError(source + ": fields 'radius_min_px' < 'radius_max_px' must give the calibrated span, px > 0");
+    for (double k : c.coefficients)
+        if (!std::isfinite(k)) throw InputError(source + ": field 'coefficients' holds a non-finite number");
+    // A range must shrink as the ball looks bigger, and stay positive, everywhere in the span.
+    constexpr int kSamples = 64;
+    double previous = 0;
+    for (int i = 0; i <= kSamples; ++i) {
+        const double r = c.radius_min_px + (c.radius_max_px - c.radius_min_px) * i / kSamples;
+        const double range = c.distance(r);
+        char b[200];
+        if (!(range > 0)) {
+            std::snprintf(b, sizeof b, ": range %.4g m at radius %.4g px: a range must be positive over the span", range, r);
+            throw InputError(source + b);
+        }
+        if (i > 0 && !(range < previous)) {
+            std::snprintf(b, sizeof b, ": range %.4g m at radius %.4g px is not below %.4g m at a smaller radius: "
+                                       "the range must decrease with radius over the span", range, r, previous);
+            throw InputError(source + b);
+        }
+        previous = range;
+    }
 }
 
 void save_range_calibration(const RangeCalibration& c, const std::string& path) {

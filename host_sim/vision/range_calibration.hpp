@@ -35,7 +35,10 @@ struct RangeCalibration {
     double distance(double radius_px) const;
 };
 
-RangeCalibration load_range_calibration(const std::string& path);  // throws InputError
+// Throws InputError for a calibration that cannot be used: no span, or a range that is not
+// positive and decreasing with radius over [radius_min_px, radius_max_px].
+RangeCalibration load_range_calibration(const std::string& path);
+void check_range_calibration(const RangeCalibration& calibration, const std::string& source);
 void save_range_calibration(const RangeCalibration& calibration, const std::string& path);
 
 }  // namespace mht::vision

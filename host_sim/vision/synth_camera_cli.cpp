@@ -12,9 +12,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include <CLI/CLI.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "host_sim/cli/front_door.hpp"
+#include "host_sim/cli/option_checks.hpp"
 #include "host_sim/vision/input_error.hpp"
 #include "host_sim/vision/leader_pipeline.hpp"
 #include "host_sim/vision/leader_script.hpp"
@@ -113,46 +114,34 @@ int synthesise(SynthOptions o, std::ostream& out) {
 }  // namespace
 
 int run_synth_camera_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
-    CLI::App app{"mht_synth_camera: render a scripted leader-ball sequence (images + ground truth)"};
+    cli::FrontDoor door("mht_synth_camera",
+                        "mht_synth_camera: render a scripted leader-ball sequence (images + ground truth)", out, err);
+    CLI::App& app = door.app();
     SynthOptions o;
     LeaderScriptConfig& s = o.script;
     app.add_option("--out", o.out, "output folder")->required();
-    app.add_option("--path", s.path, "approach | lateral | tour | FILE.csv (t,x,y world)")->capture_default_str();
-    app.add_option("--duration", s.duration_s, "seconds")->capture_default_str();
-    app.add_option("--fps", o.fps, "frames per second")->capture_default_str();
-    app.add_option("--width", o.width, "pixels")->capture_default_str();
-    app.add_option("--height", o.height, "pixels")->capture_default_str();
-    app.add_option("--hfov", o.hfov_deg, "horizontal field of view, degrees")->capture_default_str();
-    app.add_option("--range-from", s.range_from_m, "m")->capture_default_str();
-    app.add_option("--range-to", s.range_to_m, "m")->capture_default_str();
-    app.add_option("--bearing-amplitude", s.bearing_amplitude_deg, "degrees")->capture_default_str();
-    app.add_option("--ball-radius", s.ball_radius_m, "m")->capture_default_str();
-    app.add_option("--ball-hue", s.ball_hue_deg, "degrees")->capture_default_str();
-    app.add_option("--camera-height", s.camera_height_m, "m")->capture_default_str();
-    app.add_option("--ball-height", s.ball_height_m, "height of the ball's centre, m")->capture_default_str();
-    app.add_option("--distractors", s.distractors, "balls and panels of other colours")->capture_default_str();
-    app.add_option("--lighting", s.lighting_change, "lighting change amplitude 0..0.5")->capture_default_str();
+    app.add_option("--path", s.path, "approach | lateral | tour | FILE.csv (t,x,y world)");
+    app.add_option("--duration", s.duration_s, "seconds")->check(cli::finite_above(0, 3600, "s"));
+    app.add_option("--fps", o.fps, "frames per second")->check(cli::finite_above(0, 1000, "Hz"));
+    app.add_option("--width", o.width, "pixels");
+    app.add_option("--height", o.height, "pixels");
+    app.add_option("--hfov", o.hfov_deg, "horizontal field of view, degrees")->check(cli::finite_above(1, 170, "deg"));
+    app.add_option("--range-from", s.range_from_m, "m")->check(cli::finite_above(0, 100, "m"));
+    app.add_option("--range-to", s.range_to_m, "m")->check(cli::finite_above(0, 100, "m"));
+    app.add_option("--bearing-amplitude", s.bearing_amplitude_deg, "degrees")->check(cli::finite_in(0, 159, "deg"));
+    app.add_option("--ball-radius", s.ball_radius_m, "m")->check(cli::finite_above(0, 5, "m"));
+    app.add_option("--ball-hue", s.ball_hue_deg, "degrees")->check(cli::finite_in(0, 360, "deg"));
+    app.add_option("--camera-height", s.camera_height_m, "m")->check(cli::finite_in(-10, 10, "m"));
+    app.add_option("--ball-height", s.ball_height_m, "height of the ball's centre, m")->check(cli::finite_in(-10, 10, "m"));
+    app.add_option("--distractors", s.distractors, "balls and panels of other colours")->check(CLI::Range(0, 100));
+    app.add_option("--lighting", s.lighting_change, "lighting change amplitude")->check(cli::finite_in(0, 0.5, ""));
     app.add_option("--occlude", o.occlusions, "START:DURATION (s): an occluder hides the ball (repeatable)");
-    app.add_option("--blur", o.effects.blur_sigma_px, "Gaussian blur sigma, px")->capture_default_str();
-    app.add_option("--noise", o.effects.noise_sigma, "noise sigma, 8-bit levels")->capture_default_str();
-    app.add_option("--seed", s.seed, "distractor layout seed")->capture_default_str();
-    app.add_option("--format", o.format, "png | jpg")->capture_default_str();
+    app.add_option("--blur", o.effects.blur_sigma_px, "Gaussian blur sigma, px")->check(cli::finite_in(0, 50, "px"));
+    app.add_option("--noise", o.effects.noise_sigma, "noise sigma, 8-bit levels")->check(cli::finite_in(0, 128, "levels"));
+    app.add_option("--seed", s.seed, "distractor layout seed");
+    app.add_option("--format", o.format, "png | jpg");
     app.add_flag("--pan-follow", o.pan_follow, "camera on the pan-tilt unit, steered by the tracker");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        const int code = app.exit(e, out, err);
-        return code == 0 ? 0 : 2;
-    }
-    try {
-        return synthesise(o, out);
-    } catch (const InputError& e) {
-        err << "mht_synth_camera: error: " << e.what() << "\n";
-        return 2;
-    } catch (const std::exception& e) {
-        err << "mht_synth_camera: internal error: " << e.what() << "\n";
-        return 1;
-    }
+    return door.run(argc, argv, [&] { return synthesise(o, out); });
 }
 
 }  // namespace mht::vision

@@ -48,8 +48,12 @@ std::map<int, CameraPointing> read_pan_log(const std::string& path) {
     const bool has_tilt = table.has_column("tilt_deg");
     for (std::size_t i = 0; i < table.row_count(); ++i) {
         CameraPointing p;
-        p.pan_rad = table.number(i, "pan_deg") * M_PI / 180.0;
-        if (has_tilt) p.tilt_rad = table.number(i, "tilt_deg") * M_PI / 180.0;
+        const double pan = table.number(i, "pan_deg");
+        const double tilt = has_tilt ? table.number(i, "tilt_deg") : 0.0;
+        if (!std::isfinite(pan) || !std::isfinite(tilt))
+            throw InputError(path + ": data row " + std::to_string(i + 1) + ": pan_deg/tilt_deg must be finite numbers");
+        p.pan_rad = pan * M_PI / 180.0;
+        p.tilt_rad = tilt * M_PI / 180.0;
         log[static_cast<int>(table.number(i, "frame"))] = p;
     }
     return log;

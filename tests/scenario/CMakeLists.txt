@@ -11,8 +11,9 @@ foreach(src ${sources})
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE
         MHT_SIM_PATH="$<TARGET_FILE:mht_sim>"
+        MHT_BIN_DIR="$<TARGET_FILE_DIR:mht_sim>"
         MHT_SCENARIO_OUT="${CMAKE_CURRENT_BINARY_DIR}/out"
         MHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    add_dependencies(${name} mht_sim)
+    add_dependencies(${name} mht_sim mht_plant mht_fw_host mht_ctl mht_tracker mht_synth_camera)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT 300)
 endforeach()
