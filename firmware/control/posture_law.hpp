@@ -1,5 +1,5 @@
 // The posture law: velocity-based inverse kinematics after the Hylos algorithm (paper Sec. III,
-// DESIGN.md Sec. 5). Posture p = (pitch, roll, height, wheel positions).
+// README.md). Posture p = (pitch, roll, height, wheel positions).
 //
 // 1. Posture error -> desired chassis motion, each a proportional law:
 //      height rate h_dot = k_h e_h,  pitch rate = k_pitch e_pitch,  roll rate = k_roll e_roll.

@@ -1,4 +1,4 @@
-// The MHT's geometry, postures and performance envelope: DESIGN.md section 4.
+// The MHT's geometry, postures and performance envelope: the numbers every part of the project uses.
 //
 // The paper gives none of the geometry; these defaults are assumptions, documented here and
 // overridable for the real robot through the parameter set. The firmware converts them to its

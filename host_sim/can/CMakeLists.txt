@@ -1,4 +1,4 @@
-# Hardware-in-the-loop over SocketCAN (DESIGN.md section 6): the host firmware HAL and
+# Hardware-in-the-loop over SocketCAN (host_sim/can/README.md): the host firmware HAL and
 # mht_fw_host, the plant as CAN nodes (mht_plant), the operator console (mht_ctl), the
 # candump -L logger and the in-memory bus. Linux only (SocketCAN).
 add_library(mht_can_host STATIC socketcan_bus.cpp candump_log.cpp plant_node.cpp in_process_bus.cpp

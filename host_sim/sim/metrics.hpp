@@ -1,4 +1,4 @@
-// The figures of a run (DESIGN.md section 7), from the recorded rows. Every error is computed
+// The figures of a run (host_sim/README.md, "Command line"), from the recorded rows. Every error is computed
 // from the plant's true poses. Times are manoeuvre times (0 = the end of the set-up).
 #pragma once
 

@@ -35,7 +35,7 @@ private:
 };
 
 // A SocketCAN interface (host_sim/can's SocketCanBus). Throws InputError if the kernel has no
-// CAN support or the interface does not exist (this machine's kernel has none: DESIGN.md §6;
+// CAN support or the interface does not exist (this machine's kernel has none: host_sim/can/README.md;
 // tools/vcan-vm runs SocketCAN code in a VM).
 class SocketCanOutput : public CanFrameOutput {
 public:

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <chrono>
 #include <regex>
+#include <sstream>
+#include <vector>
 #include <filesystem>
 #include <thread>
 
@@ -198,6 +200,69 @@ TEST(CliPlot, BadCsvIsOneLine) {
     EXPECT_EQ(r.output.find("Traceback"), std::string::npos) << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
     EXPECT_NE(r.output.find(dir + "/timeseries.csv"), std::string::npos) << r.output;
+}
+
+// Item 6: the tracker refuses a nonsense calibration at load, sends quality 0 outside the
+// calibrated span, and refuses non-finite or out-of-range options.
+TEST(CliTracker, RefusesNonsense) {
+    const std::string dir = out_dir_for("tracker");
+    fs::remove_all(dir);
+    const SimRun made = shell(bin("mht_synth_camera") + " --out " + dir + "/seq --path approach --duration 0.5 --fps 10 "
+                              "--range-from 1 --range-to 2");
+    ASSERT_EQ(made.exit_code, 0) << made.output;
+    const std::string track = bin("mht_tracker") + " track --images " + dir + "/seq --intrinsics " + dir +
+                              "/seq/intrinsics.json --ball-radius 0.1 --ball-hue 15";
+    write_text(dir + "/negative.json", R"({"coefficients": [-100, 1], "radius_min_px": 10, "radius_max_px": 60})");
+    expect_bad_input(shell(track + " --calibration " + dir + "/negative.json"), "a range must be positive over the span");
+    write_text(dir + "/rising.json", R"({"coefficients": [0.5, -10], "radius_min_px": 10, "radius_max_px": 60})");
+    expect_bad_input(shell(track + " --calibration " + dir + "/rising.json"), "the range must decrease with radius");
+    write_text(dir + "/no_span.json", R"({"coefficients": [0, 53]})");
+    expect_bad_input(shell(track + " --calibration " + dir + "/no_span.json"), "calibrated span");
+    expect_bad_input(shell(track + " --frames -1"), "--frames: -1 is out of range [0, 1e+09] frames");
+    expect_bad_input(shell(track + " --fps 0"), "--fps: must be more than 0 Hz");
+    write_text(dir + "/pan.csv", "frame,pan_deg
+0,nan
+1,0
+2,0
+3,0
+4,0
+");
+    expect_bad_input(shell(track + " --pan-log " + dir + "/pan.csv"), "pan_deg/tilt_deg must be finite numbers");
+    expect_bad_input(shell(bin("mht_synth_camera") + " --out " + dir + "/s --ball-radius -1"), "--ball-radius: -1 is out of range");
+    expect_bad_input(shell(bin("mht_synth_camera") + " --out " + dir + "/s --range-from nan"), "'nan' is not a finite number");
+    expect_bad_input(shell(bin("mht_synth_camera") + " --out " + dir + "/s --lighting 2"), "--lighting: 2 is out of range [0, 0.5]");
+}
+
+// quality column of `mht_tracker track` CSV rows (frame,t,range_m,bearing_deg,pan_deg,quality).
+std::vector<int> qualities(const std::string& csv) {
+    std::vector<int> q;
+    std::stringstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) q.push_back(std::stoi(line.substr(line.rfind(',') + 1)));
+    return q;
+}
+
+TEST(CliTracker, OutsideTheCalibratedSpanIsQualityZero) {
+    const std::string dir = out_dir_for("tracker_span");
+    fs::remove_all(dir);
+    // A 0.1 m ball 1..2 m away in a 640 px, 62 deg camera: radius about 533 * 0.1 / range = 27..53 px.
+    ASSERT_EQ(shell(bin("mht_synth_camera") + " --out " + dir + "/seq --path approach --duration 0.5 --fps 10 "
+                    "--range-from 1 --range-to 2").exit_code, 0);
+    const std::string track = bin("mht_tracker") + " track --images " + dir + "/seq --intrinsics " + dir +
+                              "/seq/intrinsics.json --ball-radius 0.1 --ball-hue 15 --calibration ";
+    write_text(dir + "/covers.json", R"({"coefficients": [0, 53.3], "radius_min_px": 10, "radius_max_px": 80})");
+    write_text(dir + "/elsewhere.json", R"({"coefficients": [0, 53.3], "radius_min_px": 100, "radius_max_px": 200})");
+    const SimRun covered = shell(track + dir + "/covers.json --quiet");
+    ASSERT_EQ(covered.exit_code, 0) << covered.output;
+    const std::vector<int> in_span = qualities(covered.output);
+    ASSERT_EQ(in_span.size(), 5u) << covered.output;
+    EXPECT_GT(*std::max_element(in_span.begin(), in_span.end()), 0);
+    const SimRun outside = shell(track + dir + "/elsewhere.json --quiet");
+    ASSERT_EQ(outside.exit_code, 0) << outside.output;
+    const std::vector<int> out_span = qualities(outside.output);
+    ASSERT_EQ(out_span.size(), 5u) << outside.output;
+    for (int q : out_span) EXPECT_EQ(q, 0);
 }
 
 // Item 9: --version everywhere (the source revision), --help with defaults and units.

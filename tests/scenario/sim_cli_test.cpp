@@ -1,6 +1,6 @@
 // mht_sim's command line: bad input exits 2 naming file, line and field, and leaves nothing in
 // --out; refusals are clear; --seed repeats a run exactly; --leader-csv drives the leader;
-// the outputs hold the columns and keys DESIGN.md section 7 promises.
+// the outputs hold the columns and keys host_sim/README.md ("Command line") promises.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -1,5 +1,5 @@
 // A test rig for the control step: a kinematic joint plant (voltage -> rate with a first-order
-// lag and the actuator gains of DESIGN's plant: ~1 rad/s at 12 V for hips and knees, 4.4 rad/s
+// lag and the actuator gains of the host plant (host_sim/plant/calibration.hpp): ~1 rad/s at 12 V for hips and knees, 4.4 rad/s
 // for wheels), a level chassis at rest (IMU reads (0, 0, g)), and a leader measurement the test
 // sets. Each tick() builds the StepInputs the way a HAL would, runs the step, advances the plant.
 #pragma once

@@ -1,4 +1,4 @@
-// Scenario files and leader CSVs: the built-ins load and mean what DESIGN.md says; bad input
+// Scenario files and leader CSVs: the built-ins load and mean what host_sim/README.md says; bad input
 // is refused with the file, line and field named.
 #include <gtest/gtest.h>
 
