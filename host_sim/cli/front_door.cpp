@@ -8,6 +8,8 @@ FrontDoor::FrontDoor(std::string program, const std::string& description, std::o
     : program_(std::move(program)), out_(out), err_(err), app_(description, program_) {
     // Every option's default in --help, read from the variable it is bound to.
     app_.option_defaults()->always_capture_default();
+    // --version, --quiet ... also after a subcommand (mht_tracker track ... --quiet).
+    app_.fallthrough();
     app_.set_version_flag("--version", program_ + " " + source_revision(), "print the source revision and exit");
 }
 

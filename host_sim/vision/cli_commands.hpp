@@ -31,6 +31,7 @@ struct TrackOptions {
     double fps = 0;        // 0: 30 for images, the file's rate for a video
     int max_frames = 0;    // 0: all (a camera runs until its stream ends)
     int threads = 0;       // OpenCV threads, 0 = OpenCV's default
+    bool quiet = false;    // --quiet: no summary line on stderr
     ColourOptions colour;
 };
 

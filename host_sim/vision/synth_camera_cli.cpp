@@ -36,6 +36,7 @@ struct SynthOptions {
     std::vector<std::string> occlusions;  // START:DURATION
     bool pan_follow = false;
     std::string format = "png";
+    bool quiet = false;  // --quiet: no summary line
 };
 
 Occlusion parse_occlusion(const std::string& text) {
@@ -107,7 +108,7 @@ int synthesise(SynthOptions o, std::ostream& out) {
             unit.step(1.0 / o.fps);
         }
     }
-    out << "mht_synth_camera: wrote " << frames << " frames to " << o.out << "\n";
+    if (!o.quiet) out << "mht_synth_camera: wrote " << frames << " frames to " << o.out << "\n";
     return 0;
 }
 
@@ -141,7 +142,11 @@ int run_synth_camera_cli(int argc, const char* const* argv, std::ostream& out, s
     app.add_option("--seed", s.seed, "distractor layout seed");
     app.add_option("--format", o.format, "png | jpg");
     app.add_flag("--pan-follow", o.pan_follow, "camera on the pan-tilt unit, steered by the tracker");
-    return door.run(argc, argv, [&] { return synthesise(o, out); });
+    door.add_verbosity_flags();
+    return door.run(argc, argv, [&] {
+        o.quiet = door.verbosity() == cli::Verbosity::Quiet;
+        return synthesise(o, out);
+    });
 }
 
 }  // namespace mht::vision

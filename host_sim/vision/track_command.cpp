@@ -105,7 +105,7 @@ int run_track(const TrackOptions& o, std::ostream& out, std::ostream& err) {
         ++frames;
         measured += result.measurement.valid();
     }
-    err << "mht_tracker: " << frames << " frames, " << measured << " with a measurement\n";
+    if (!o.quiet) err << "mht_tracker: " << frames << " frames, " << measured << " with a measurement\n";
     return 0;
 }
 

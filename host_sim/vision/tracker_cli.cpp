@@ -76,6 +76,7 @@ int run_tracker_cli(int argc, const char* const* argv, std::ostream& out, std::o
 
     door.add_verbosity_flags();
     return door.run(argc, argv, [&] {
+        track.quiet = door.verbosity() == cli::Verbosity::Quiet;
         if (*track_cmd) return run_track(track, out, err);
         return run_calibrate(calibrate, out, err);
     });

@@ -214,19 +214,13 @@ TEST(CliTracker, RefusesNonsense) {
                               "/seq/intrinsics.json --ball-radius 0.1 --ball-hue 15";
     write_text(dir + "/negative.json", R"({"coefficients": [-100, 1], "radius_min_px": 10, "radius_max_px": 60})");
     expect_bad_input(shell(track + " --calibration " + dir + "/negative.json"), "a range must be positive over the span");
-    write_text(dir + "/rising.json", R"({"coefficients": [0.5, -10], "radius_min_px": 10, "radius_max_px": 60})");
+    write_text(dir + "/rising.json", R"({"coefficients": [5, -10], "radius_min_px": 10, "radius_max_px": 60})");
     expect_bad_input(shell(track + " --calibration " + dir + "/rising.json"), "the range must decrease with radius");
     write_text(dir + "/no_span.json", R"({"coefficients": [0, 53]})");
     expect_bad_input(shell(track + " --calibration " + dir + "/no_span.json"), "calibrated span");
     expect_bad_input(shell(track + " --frames -1"), "--frames: -1 is out of range [0, 1e+09] frames");
     expect_bad_input(shell(track + " --fps 0"), "--fps: must be more than 0 Hz");
-    write_text(dir + "/pan.csv", "frame,pan_deg
-0,nan
-1,0
-2,0
-3,0
-4,0
-");
+    write_text(dir + "/pan.csv", "frame,pan_deg\n0,nan\n1,0\n2,0\n3,0\n4,0\n");
     expect_bad_input(shell(track + " --pan-log " + dir + "/pan.csv"), "pan_deg/tilt_deg must be finite numbers");
     expect_bad_input(shell(bin("mht_synth_camera") + " --out " + dir + "/s --ball-radius -1"), "--ball-radius: -1 is out of range");
     expect_bad_input(shell(bin("mht_synth_camera") + " --out " + dir + "/s --range-from nan"), "'nan' is not a finite number");
