@@ -238,9 +238,13 @@ EnhancedFollowerOutput<T> EnhancedFollower<T>::step(const EnhancedFollowerParams
     } else if (p.lateral_first > zero<T>()) {
         // Lateral first (5.). Both operands bounded (|e_y| <= 1 m here, the scale >= 1 cm):
         // the quotient stays well inside Q16.
+        // Far away |e_y| is mostly bearing noise times the range: judged at the estimator's
+        // noise scale, as the gate is (a 20 m leader held the speed target at 0).
         const T scale = max_of(p.lateral_first, num<T>(0.01));
-        const T share = clamp(num<T>(1.0) - min_of(abs_of(out.e_y), num<T>(1.0)) / scale,
-                              zero<T>(), num<T>(1.0));
+        const T lateral = estimator_.initialized()
+                              ? abs_of(out.e_y) / LeaderEstimator<T>::noise_scale(estimator_.state().x)
+                              : abs_of(out.e_y);
+        const T share = clamp(num<T>(1.0) - min_of(lateral, num<T>(1.0)) / scale, zero<T>(), num<T>(1.0));
         const T room = abs_of(p.max_speed) * share;
         if (abs_of(v_target) > room) {
             v_target = clamp_abs(v_target, room);

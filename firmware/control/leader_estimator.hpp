@@ -98,6 +98,15 @@ public:
     // Frames accepted since (re)initialisation (saturates at 16): how much the velocity means.
     int frames() const { return frames_; }
 
+    // The camera's noise grows with the range (1 % + 1 cm along, 0.5 deg across): from
+    // kNoiseScaleRange on, the gate and the manoeuvre thresholds (tuned at 1 m) grow with it,
+    // or a far leader's ordinary frames are rejected as outliers and read as manoeuvres, the
+    // track restarts on noise and the follower stands still (a 20 m gap was never closed).
+    // Capped at the sensor's 20 m span, which keeps within()'s squares inside Q16.
+    static T noise_scale(T range) {
+        return clamp(abs_of(range) * num<T>(1.0 / kNoiseScaleRange), num<T>(1.0), num<T>(kMaxNoiseScale));
+    }
+
     // One control tick of the motion model.
     void predict(const EgoMotion<T>& ego, T dt) {
         if (!initialized_) return;
@@ -114,7 +123,8 @@ public:
                       const EgoMotion<T>& ego, bool leader_standing = false) {
         const T zx = range * cos(bearing);
         const T zy = range * sin(bearing);
-        const T gate = abs_of(p.gate);
+        const T scale = noise_scale(range);
+        const T gate = abs_of(p.gate) * scale;
         if (!initialized_) {
             // Either of the last two frames will do: one wild frame between two good ones
             // then delays the start by one frame, not two (quarter_circle seed 3 with
@@ -148,8 +158,8 @@ public:
         const T w = num<T>(0.25);
         mean_ix_ = mean_ix_ + w * (ix - mean_ix_);
         mean_iy_ = mean_iy_ + w * (iy - mean_iy_);
-        const T m = abs_of(p.manoeuvre);
-        const T m_lateral = abs_of(p.manoeuvre_lateral);
+        const T m = abs_of(p.manoeuvre) * scale;
+        const T m_lateral = abs_of(p.manoeuvre_lateral) * scale;
         if (!leader_standing && m > zero<T>() && m_lateral > zero<T>() &&
             (abs_of(mean_ix_) > m || abs_of(mean_iy_) > m_lateral) &&
             frames_ > kManoeuvreFrame) {
@@ -206,7 +216,7 @@ private:
     }
 
     // |(dx, dy)| <= gate. Per axis first: a wild value's squares would leave Q16 (gate <= 10 m,
-    // so the sum of squares of values inside it stays below 200).
+    // 3.5 m as scaled, so the sum of squares of values inside it stays below 200).
     static bool within(T dx, T dy, T gate) {
         return abs_of(dx) <= gate && abs_of(dy) <= gate && dx * dx + dy * dy <= gate * gate;
     }
@@ -238,6 +248,9 @@ private:
         s_.vx = clamp_abs(s_.vx, num<T>(10.0));
         s_.vy = clamp_abs(s_.vy, num<T>(10.0));
     }
+
+    static constexpr double kNoiseScaleRange = 2.0;  // m
+    static constexpr double kMaxNoiseScale = 10.0;   // 20 m
 
     LeaderState<T> s_{};
     static constexpr int kWarmupFrames = 16;
