@@ -47,6 +47,7 @@ add_library(mht_vision STATIC
     leader_geometry.cpp
     leader_pipeline.cpp
     pan_tilt.cpp
+    pan_tilt_search.cpp
     frame_source.cpp
     measurement_sink.cpp
     can_measurement_sink.cpp

@@ -42,8 +42,8 @@ private:
 };
 
 // Proportional centring: rate = gain * (the ball's angle off the optical axis), with a small
-// dead band so the unit does not hunt on pixel noise. With no lock it holds still (the
-// tracker searches the whole image; sweeping would blur the frames it searches).
+// dead band so the unit does not hunt on pixel noise. With no lock it holds still; finding
+// the ball then is PanTiltSearch's (pan_tilt_search.hpp), which looks still, one view at a time.
 struct PanTiltControllerConfig {
     double gain_per_s = 4.0;    // 1/s: a 0.25 s time constant, well inside 30 fps
     double dead_band_deg = 0.3;

@@ -20,6 +20,7 @@
 #include "host_sim/vision/leader_pipeline.hpp"
 #include "host_sim/vision/leader_script.hpp"
 #include "host_sim/vision/pan_tilt.hpp"
+#include "host_sim/vision/pan_tilt_search.hpp"
 #include "host_sim/vision/synthetic_camera.hpp"
 #include "host_sim/vision/tracker_cli.hpp"
 
@@ -75,6 +76,7 @@ int synthesise(SynthOptions o, std::ostream& out) {
     LeaderPipeline pipeline(pipeline_config);
     PanTiltUnit unit;
     const PanTiltController controller;
+    PanTiltSearch search;
 
     std::ofstream truth_csv(fs::path(o.out) / "ground_truth.csv");
     if (!truth_csv) throw InputError("cannot write '" + o.out + "/ground_truth.csv'");
@@ -104,7 +106,8 @@ int synthesise(SynthOptions o, std::ostream& out) {
         if (o.pan_follow) {
             const CameraPointing pointing{pose.yaw_rad, pose.tilt_rad};
             const PipelineOutput result = pipeline.process(image, i, t, pointing);
-            controller.update(result.track.locked, result.bearing_offset_deg, result.elevation_offset_deg, unit);
+            if (!search.update(result.track.locked, 1.0 / o.fps, unit))
+                controller.update(result.track.locked, result.bearing_offset_deg, result.elevation_offset_deg, unit);
             unit.step(1.0 / o.fps);
         }
     }

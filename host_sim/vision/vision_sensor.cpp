@@ -24,7 +24,8 @@ VisionSensor::VisionSensor(const VisionSensorConfig& config)
       camera_(config.intrinsics, config.intrinsics.width, config.intrinsics.height),
       pipeline_(pipeline_config(config)),
       unit_(config.pan_tilt),
-      controller_(config.controller) {
+      controller_(config.controller),
+      search_(config.search) {
     if (config.intrinsics.width <= 0 || config.intrinsics.height <= 0 || !(config.fps > 0)) {
         throw InputError("vision sensor: intrinsics need width and height, and fps must be positive");
     }
@@ -77,7 +78,9 @@ VisionReading VisionSensor::capture(double t, const RobotPose& robot, const cv::
 
     const CameraPointing pointing{reading.pan_deg * M_PI / 180.0, reading.tilt_deg * M_PI / 180.0};
     const PipelineOutput out = pipeline_.process(frame_, frame_index_, t, pointing);
-    controller_.update(out.track.locked, out.bearing_offset_deg, out.elevation_offset_deg, unit_);
+    // Without a lock the search turns the camera; with one, the centring controller.
+    if (!search_.update(out.track.locked, 1.0 / config_.fps, unit_))
+        controller_.update(out.track.locked, out.bearing_offset_deg, out.elevation_offset_deg, unit_);
 
     reading.new_frame = true;
     reading.leader = out.measurement;

@@ -17,6 +17,7 @@
 
 #include "host_sim/vision/leader_pipeline.hpp"
 #include "host_sim/vision/pan_tilt.hpp"
+#include "host_sim/vision/pan_tilt_search.hpp"
 #include "host_sim/vision/synthetic_camera.hpp"
 
 namespace mht::vision {
@@ -37,6 +38,7 @@ struct VisionSensorConfig {
     std::optional<RangeCalibration> calibration;
     PanTiltLimits pan_tilt;
     PanTiltControllerConfig controller;
+    PanTiltSearchConfig search;
     ImageEffects effects;
     uint64_t noise_seed = 0;           // image noise of frame i is seeded with (noise_seed << 32) + i
     std::vector<SphereObject> spheres;  // static distractors, world
@@ -70,6 +72,7 @@ private:
     LeaderPipeline pipeline_;
     PanTiltUnit unit_;
     PanTiltController controller_;
+    PanTiltSearch search_;
     double last_t_ = 0, next_frame_t_ = 0;
     bool started_ = false;
     int frame_index_ = 0;

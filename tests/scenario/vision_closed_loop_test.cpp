@@ -131,7 +131,8 @@ TEST(VisionClosedLoop, QuarterCircleEnhancedSettlesLikeTheModelSensor) { compare
 
 // The leader leaps 100 deg to the left of the robot 2 s into the manoeuvre: out of the
 // camera's 62 deg field of view faster than the pan-tilt unit follows, so the tracker loses
-// the ball and every later frame has quality 0. The firmware goes LEADER_LOST (timeout.leader
+// the ball and the frames have quality 0 until the search finds it again (1 s later, then one
+// look at a time: vision_acquisition_test). The firmware goes LEADER_LOST (timeout.leader
 // 0.3 s) and the robot stops; the noise model, which sees through any angle inside the pan
 // limit, keeps it in FOLLOW.
 TEST(VisionClosedLoop, LostBallGivesLeaderLost) {
