@@ -145,9 +145,26 @@ inline std::vector<InjectedFault> injected_faults(const SimConfig& config) {
     return out;
 }
 
+// The ground's height along X where the run goes (every 5 cm from 1 m behind the start to 2 m
+// beyond the leader's farthest point), for tools/plot's side view; null on flat ground.
+inline nlohmann::json terrain_json(const Scenario& scenario) {
+    double far = 0;
+    for (const LeaderKnot& k : scenario.leader.knots()) far = std::max(far, k.x_m);
+    std::vector<double> xs, zs;
+    bool flat = true;
+    for (double x = -1.0; x <= far + 2.0 && xs.size() < 2000; x += 0.05) {
+        xs.push_back(x);
+        zs.push_back(scenario.terrain.height_at(x));
+        flat = flat && zs.back() == 0.0;
+    }
+    if (flat) return nullptr;
+    return {{"x_m", xs}, {"z_m", zs}};
+}
+
 // What metrics.json records about the run beside the metrics.
 inline nlohmann::json run_info_json(const RunOptions& o, const Scenario& scenario) {
-    return {{"scenario", scenario.name},          {"scenario_source", scenario.source},
+    return {{"terrain", terrain_json(scenario)},
+            {"scenario", scenario.name},          {"scenario_source", scenario.source},
             {"plant", o.plant},                    {"calibration", o.calibration},
             {"controller", o.controller},          {"seed", o.seed},
             {"sensor", o.sensor},

@@ -202,6 +202,23 @@ TEST(CliPlot, BadCsvIsOneLine) {
     EXPECT_NE(r.output.find(dir + "/timeseries.csv"), std::string::npos) << r.output;
 }
 
+// Item 10: the ramp gets a side view (from the terrain metrics.json records); flat ground none.
+TEST(CliPlot, RampHasASideView) {
+    const SimRun ramp = run_sim("--scenario ramp --duration 3", "plot_ramp");
+    ASSERT_EQ(ramp.exit_code, 0) << ramp.output;
+    EXPECT_TRUE(read_metrics(ramp)["terrain"]["x_m"].size() > 10);
+    SimRun r = shell(std::string(MHT_SOURCE_DIR) + "/tools/plot " + ramp.out_dir);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    for (const char* png : {"trajectory", "errors", "posture", "turn_rate", "side_view"})
+        EXPECT_TRUE(fs::exists(ramp.out_dir + "/" + png + ".png")) << png;
+    const SimRun flat = run_sim("--scenario linear --duration 1", "plot_flat");
+    EXPECT_TRUE(read_metrics(flat)["terrain"].is_null());
+    r = shell(std::string(MHT_SOURCE_DIR) + "/tools/plot " + flat.out_dir);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(flat.out_dir + "/errors.png"));
+    EXPECT_FALSE(fs::exists(flat.out_dir + "/side_view.png"));
+}
+
 // Item 6: the tracker refuses a nonsense calibration at load, sends quality 0 outside the
 // calibrated span, and refuses non-finite or out-of-range options.
 TEST(CliTracker, RefusesNonsense) {
