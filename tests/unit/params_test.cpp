@@ -1,4 +1,4 @@
-// Parameters: the DESIGN.md section 4 defaults, the name table, range and consistency
+// Parameters: the documented defaults, the name table, range and consistency
 // validation, and "rejected means the old set is kept".
 #include <gtest/gtest.h>
 
