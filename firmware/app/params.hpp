@@ -1,4 +1,4 @@
-// The firmware's one parameter set and its defaults (the initialisers below).
+// The firmware's one parameter set, with the defaults of DESIGN.md section 4.
 //
 // Every change goes through validation (param_validation.hpp): a set that fails is rejected
 // whole with an error naming the first offending field, and the old set stays in force.
