@@ -368,6 +368,8 @@ int check_arguments(const std::string& mode, bool set_parsed, const Setpoints& s
     if (!mode.empty() && mode != "idle" && mode != "posture" && mode != "follow" && mode != "reset")
         return bad_input("mode " + mode + ": expected idle, posture, follow or reset");
     if (set_parsed) return check_setpoints(sp);
+    if (param_parsed && (op == "save" || op == "store") && !name.empty())
+        return bad_input("param " + op + ": takes no NAME");
     if (!param_parsed || op == "list" || op == "save" || op == "store") return 0;
     if (op != "get" && op != "set") return bad_input("param " + op + ": expected get, set, list, save or store");
     if (name.empty()) return bad_input("param " + op + ": needs a NAME (mht_ctl param list shows them)");
@@ -417,42 +419,42 @@ int main(int argc, char** argv) {
     CLI::App* provision = app.add_subcommand("provision", "write --key FILE into the robot (unprovisioned, or PROVISION strap set)");
     CLI::App* key_cmd = app.add_subcommand("key", "print the fingerprint of --key FILE");
     return door.run(argc, argv, [&]() -> int {
-    if (param->parsed() && param_op == "list") return cmd_param_list();
-    if (const int refused = check_arguments(mode_name_arg, set->parsed(), sp, param->parsed(), param_op, param_name,
-                                            param_value);
-        refused != 0)
-        return refused;
-    security::SipHashKey key{};
-    try {
-        key = mht::hostcan::key_or_development(key_file);
-    } catch (const mht::hostcan::KeyFileError& e) {
-        return bad_input(std::string("--key ") + e.what());
-    }
-    if (key_cmd->parsed()) {
-        std::printf("key fingerprint 0x%08X%s\n", security::key_fingerprint(key), key_file.empty() ? " (development key)" : "");
-        return 0;
-    }
-    if (provision->parsed() && key_file.empty()) return bad_input("provision: give the robot's key with --key FILE");
-    if (iface.empty()) return bad_input("--can IFACE is required");
-    try {
-        mht::hostcan::SocketCanBus bus(iface);
-        OperatorConsole console(bus, key);
-        std::signal(SIGINT, on_signal);
-        std::signal(SIGTERM, on_signal);
-        if (status->parsed()) return cmd_status(console);
-        if (mode->parsed()) return cmd_mode(console, mode_name_arg);
-        if (estop->parsed()) return cmd_estop(console);
-        if (set->parsed()) return cmd_set(console, sp);
-        if (param->parsed() && (param_op == "save" || param_op == "store")) {
-            if (!param_name.empty()) return bad_input("param " + param_op + ": takes no NAME");
-            return cmd_param_save(console, param_op == "store");
+        if (param->parsed() && param_op == "list") return cmd_param_list();
+        if (const int refused = check_arguments(mode_name_arg, set->parsed(), sp, param->parsed(), param_op, param_name,
+                                                param_value);
+            refused != 0)
+            return refused;
+        security::SipHashKey key{};
+        try {
+            key = mht::hostcan::key_or_development(key_file);
+        } catch (const mht::hostcan::KeyFileError& e) {
+            return bad_input(std::string("--key ") + e.what());
         }
-        if (param->parsed()) return cmd_param(console, param_op, param_name, param_value);
-        if (monitor->parsed()) return cmd_monitor(console, count);
-        if (provision->parsed()) return cmd_provision(console, key);
-        return 2;
-    } catch (const mht::hostcan::CanError& e) {
-        return bad_input(std::string("--can: ") + e.what());
-    }
+        if (key_cmd->parsed()) {
+            std::printf("key fingerprint 0x%08X%s\n", security::key_fingerprint(key), key_file.empty() ? " (development key)" : "");
+            return 0;
+        }
+        if (provision->parsed() && key_file.empty()) return bad_input("provision: give the robot's key with --key FILE");
+        if (iface.empty()) return bad_input("--can IFACE is required");
+        try {
+            mht::hostcan::SocketCanBus bus(iface);
+            OperatorConsole console(bus, key);
+            std::signal(SIGINT, on_signal);
+            std::signal(SIGTERM, on_signal);
+            if (status->parsed()) return cmd_status(console);
+            if (mode->parsed()) return cmd_mode(console, mode_name_arg);
+            if (estop->parsed()) return cmd_estop(console);
+            if (set->parsed()) return cmd_set(console, sp);
+            if (param->parsed() && (param_op == "save" || param_op == "store")) {
+                if (!param_name.empty()) return bad_input("param " + param_op + ": takes no NAME");
+                return cmd_param_save(console, param_op == "store");
+            }
+            if (param->parsed()) return cmd_param(console, param_op, param_name, param_value);
+            if (monitor->parsed()) return cmd_monitor(console, count);
+            if (provision->parsed()) return cmd_provision(console, key);
+            return 2;
+        } catch (const mht::hostcan::CanError& e) {
+            return bad_input(std::string("--can: ") + e.what());
+        }
     });
 }
