@@ -11,6 +11,7 @@ import argparse
 import json
 import os
 import subprocess
+import sys
 
 SCENARIOS = ["quarter_circle", "ramp", "linear", "corner", "perpendicular"]
 PLANTS = ["kinematic", "mujoco"]
@@ -44,9 +45,14 @@ def main():
     print("| scenario | controller | plant | max range err (m) | max bearing err (deg) | settle (s) | reach (s) "
           "| final range err (m) | max pitch err (deg) | height ss err (m) | turn rate ratio | real time |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    total, done = len(scenarios) * len(controllers) * len(PLANTS), 0
     for scenario in scenarios:
         for controller in controllers:
             for plant in PLANTS:
+                done += 1
+                if sys.stderr.isatty():  # progress on a terminal only (the table is stdout)
+                    print(f"\rcompare_plants: run {done}/{total}: {scenario} {controller} {plant}\033[K",
+                          end="", file=sys.stderr, flush=True)
                 d = os.path.join(a.out, f"{scenario}_{controller}_{plant}")
                 r = subprocess.run([a.sim, "--scenario", scenario, "--plant", plant, "--calibration", a.calibration,
                                     "--controller", controller, "--seed", str(a.seed), "--out", d],

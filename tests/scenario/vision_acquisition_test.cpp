@@ -42,11 +42,17 @@ TEST_P(VisionAcquisition, SearchFindsAndSettles) {
     EXPECT_EQ(m["mode_changes"].back()["to"], "FOLLOW") << m["mode_changes"].dump();
 }
 
+std::string case_name(const ::testing::TestParamInfo<StillLeader>& info) {
+    static const char* names[] = {"edge_left_27deg", "edge_right_27deg", "outside_left_60deg", "outside_right_60deg"};
+    return names[info.index];
+}
+
 // (1, +-0.5): 26.6 deg, the ball cut by the image's edge (half-width 31 deg); (1, +-1.73):
 // 60 deg at 2 m, wholly outside the image.
 INSTANTIATE_TEST_SUITE_P(OutOfTheImage, VisionAcquisition,
                          ::testing::Values(StillLeader{1, 0.5}, StillLeader{1, -0.5}, StillLeader{1, 1.732},
-                                           StillLeader{1, -1.732}));
+                                           StillLeader{1, -1.732}),
+                         case_name);
 
 // The leader leaps 100 deg to the left 2 s in (faster than the unit follows): LEADER_LOST,
 // then the search finds it and the firmware follows again.
