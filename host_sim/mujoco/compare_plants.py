@@ -57,6 +57,8 @@ def main():
                 r = subprocess.run([a.sim, "--scenario", scenario, "--plant", plant, "--calibration", a.calibration,
                                     "--controller", controller, "--seed", str(a.seed), "--out", d],
                                    capture_output=True, text=True)
+                if sys.stderr.isatty():
+                    print("\r\033[K", end="", file=sys.stderr, flush=True)
                 row = f"| {scenario} | {controller} | {plant} |"
                 if r.returncode != 0:
                     print(f"{row} exit {r.returncode}: {r.stderr.strip()} |")
