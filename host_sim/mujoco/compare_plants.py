@@ -30,6 +30,11 @@ def names(text, allowed, what):
     return out
 
 
+def length(v):
+    """Under 1 cm in mm: "0.0000 m" would hide the figure."""
+    return f"{v * 1000:.2f} mm" if abs(v) < 0.01 else f"{v:.3f} m"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("sim", help="path of mht_sim")
@@ -43,7 +48,7 @@ def main():
     scenarios = names(a.scenarios, SCENARIOS, "scenarios")
     print(f"calibration {a.calibration}, seed {a.seed}\n")
     print("| scenario | controller | plant | max range err (m) | max bearing err (deg) | settle (s) | reach (s) "
-          "| final range err (m) | max pitch err (deg) | height ss err (m) | turn rate ratio | real time |")
+          "| final range err (m) | max pitch err (deg) | height ss err | turn rate ratio | real time |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     total, done = len(scenarios) * len(controllers) * len(PLANTS), 0
     for scenario in scenarios:
@@ -67,7 +72,7 @@ def main():
                 ratio = m.get("turn_rate_ratio")
                 print(f"{row} {m['max_range_error_m']:.3f} | {m['max_bearing_error_deg']:.1f} "
                       f"| {fmt(m['settle_time_s'], 2)} | {fmt(m['reach_time_s'], 2)} | {m['final_range_error_m']:.3f} "
-                      f"| {m['max_pitch_error_deg']:.2f} | {m['height_error_ss_m']:.4f} | {fmt(ratio, 2, '–')} "
+                      f"| {m['max_pitch_error_deg']:.2f} | {length(m['height_error_ss_m'])} | {fmt(ratio, 2, '–')} "
                       f"| {m['sim_time_s'] / m['wall_time_s']:.0f}x |", flush=True)
 
 
