@@ -1,4 +1,4 @@
-// mht_ctl: the operator's command line on a CAN interface (DESIGN.md section 6).
+// mht_ctl: the operator's command line on a CAN interface (host_sim/can/README.md).
 //
 //   mht_ctl --can IFACE status                     mode, fault, limits, loop time, rx errors
 //   mht_ctl --can IFACE mode idle|posture|follow|reset
@@ -14,8 +14,8 @@
 // the simulator's firmware holds). Mode requests, setpoints, parameter writes and the
 // heartbeat are signed with it (host_sim/can/README.md); ESTOP needs no key.
 // The operator heartbeat goes out every 100 ms while mht_ctl runs. Exit status: 0; 1 when the
-// firmware did not answer or refused; 2 for bad input (unknown name, value out of range).
-#include <CLI/CLI.hpp>
+// firmware did not answer or refused; 2 for bad input (unknown name, value out of range, no
+// such interface). Every argument is checked before the bus is opened.
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -27,14 +27,19 @@
 #include "firmware/security/key_provisioning.hpp"
 #include "firmware/security/key_record.hpp"
 #include "host_sim/can/command_key.hpp"
+#include "host_sim/can/ctl_arguments.hpp"
 #include "host_sim/can/operator_console.hpp"
 #include "host_sim/can/socketcan_bus.hpp"
+#include "host_sim/cli/front_door.hpp"
 
 namespace {
 
 using namespace mht;
 using namespace mht::can;
 using mht::hostcan::OperatorConsole;
+using mht::ctl::check_arguments;
+using mht::ctl::check_setpoints;
+using mht::ctl::Setpoints;
 
 constexpr int kReplyTimeoutMs = 1500;
 
@@ -181,31 +186,11 @@ int cmd_estop(OperatorConsole& c) {
     return 0;
 }
 
-struct Setpoints {
-    std::optional<double> range, bearing_deg, pitch_deg, roll_deg, height, separation;
-    std::optional<int> turn_override;
-};
-
 int cmd_set(OperatorConsole& c, const Setpoints& s) {
     const double d2r = M_PI / 180.0;
-    auto out_of = [](const char* what, double v, double lo, double hi, const char* unit) {
-        char b[160];
-        std::snprintf(b, sizeof b, "%s %g: out of range [%g, %g] %s", what, v, lo, hi, unit);
-        return bad_input(b);
-    };
+    if (const int refused = check_setpoints(s); refused != 0) return refused;
     const bool formation = s.range || s.bearing_deg || s.turn_override;
     const bool posture = s.pitch_deg || s.roll_deg || s.height || s.separation;
-    if (!formation && !posture) return bad_input("set: give --range/--bearing and/or --pitch/--roll/--height/--separation");
-    if (s.range && !(*s.range >= 0.2 && *s.range <= 20.0)) return out_of("--range", *s.range, 0.2, 20.0, "m");
-    if (s.bearing_deg && !(std::fabs(*s.bearing_deg) <= 180.0)) return out_of("--bearing", *s.bearing_deg, -180, 180, "deg");
-    if (s.pitch_deg && !(std::fabs(*s.pitch_deg) <= 45.0)) return out_of("--pitch", *s.pitch_deg, -45, 45, "deg");
-    if (s.roll_deg && !(std::fabs(*s.roll_deg) <= 45.0)) return out_of("--roll", *s.roll_deg, -45, 45, "deg");
-    if (s.height && !(*s.height >= 0.0 && *s.height <= 1.6)) return out_of("--height", *s.height, 0, 1.6, "m");
-    if (s.separation && !(*s.separation >= 0.0 && *s.separation <= 1.6))
-        return out_of("--separation", *s.separation, 0, 1.6, "m");
-    if (posture && !(s.pitch_deg && s.roll_deg && s.height && s.separation))
-        return bad_input("set: a posture setpoint needs all of --pitch --roll --height --separation");
-    if (formation && !(s.range && s.bearing_deg)) return bad_input("set: a formation setpoint needs --range and --bearing");
     if (formation) {
         FormationSetpointMsg f;
         f.range = Q16::from_double(*s.range);
@@ -365,7 +350,8 @@ void on_signal(int) { OperatorConsole::request_stop(); }
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"mht_ctl: operator console for the MHT firmware on a CAN interface"};
+    mht::cli::FrontDoor door("mht_ctl", "mht_ctl: operator console for the MHT firmware on a CAN interface");
+    CLI::App& app = door.app();
     app.require_subcommand(1);
     std::string iface, mode_name_arg, param_op, param_name, key_file;
     std::optional<double> param_value;
@@ -378,13 +364,13 @@ int main(int argc, char** argv) {
     mode->add_option("MODE", mode_name_arg, "idle|posture|follow|reset")->required();
     CLI::App* estop = app.add_subcommand("estop", "emergency stop (latched until mode reset)");
     CLI::App* set = app.add_subcommand("set", "formation and/or posture setpoint");
-    set->add_option("--range", sp.range, "desired range r_d, m");
-    set->add_option("--bearing", sp.bearing_deg, "desired bearing gamma_d, deg");
-    set->add_option("--turn-override", sp.turn_override, "1: hold omega_d at 0");
-    set->add_option("--pitch", sp.pitch_deg, "posture pitch, deg");
-    set->add_option("--roll", sp.roll_deg, "posture roll, deg");
-    set->add_option("--height", sp.height, "posture height, m");
-    set->add_option("--separation", sp.separation, "wheel separation, m");
+    set->add_option("--range", sp.range, "desired range r_d, m, in [0.2, 20]");
+    set->add_option("--bearing", sp.bearing_deg, "desired bearing gamma_d, deg, in [-180, 180], + = leader to the left");
+    set->add_option("--turn-override", sp.turn_override, "1: hold omega_d at 0 (default 0)");
+    set->add_option("--pitch", sp.pitch_deg, "posture pitch, deg, in [-45, 45]");
+    set->add_option("--roll", sp.roll_deg, "posture roll, deg, in [-45, 45]");
+    set->add_option("--height", sp.height, "posture height, m, in [0, 1.6]");
+    set->add_option("--separation", sp.separation, "wheel separation, m, in [0, 1.6]");
     CLI::App* param = app.add_subcommand("param", "get|set NAME [VALUE], list, save (to flash), store (its state)");
     param->add_option("OP", param_op, "get|set|list|save|store")->required();
     param->add_option("NAME", param_name, "parameter name, e.g. lf.kp_x");
@@ -393,45 +379,43 @@ int main(int argc, char** argv) {
     monitor->add_option("--count", count, "stop after N lines (0 = until Ctrl-C)");
     CLI::App* provision = app.add_subcommand("provision", "write --key FILE into the robot (unprovisioned, or PROVISION strap set)");
     CLI::App* key_cmd = app.add_subcommand("key", "print the fingerprint of --key FILE");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        app.exit(e);
-        return 2;
-    }
-    if (param->parsed() && param_op == "list") return cmd_param_list();
-    security::SipHashKey key{};
-    try {
-        key = mht::hostcan::key_or_development(key_file);
-    } catch (const mht::hostcan::KeyFileError& e) {
-        return bad_input(std::string("--key ") + e.what());
-    }
-    if (key_cmd->parsed()) {
-        std::printf("key fingerprint 0x%08X%s\n", security::key_fingerprint(key), key_file.empty() ? " (development key)" : "");
-        return 0;
-    }
-    if (provision->parsed() && key_file.empty()) return bad_input("provision: give the robot's key with --key FILE");
-    if (iface.empty()) return bad_input("--can IFACE is required");
-    try {
-        mht::hostcan::SocketCanBus bus(iface);
-        OperatorConsole console(bus, key);
-        std::signal(SIGINT, on_signal);
-        std::signal(SIGTERM, on_signal);
-        if (status->parsed()) return cmd_status(console);
-        if (mode->parsed()) return cmd_mode(console, mode_name_arg);
-        if (estop->parsed()) return cmd_estop(console);
-        if (set->parsed()) return cmd_set(console, sp);
-        if (param->parsed() && (param_op == "save" || param_op == "store")) {
-            if (!param_name.empty()) return bad_input("param " + param_op + ": takes no NAME");
-            return cmd_param_save(console, param_op == "store");
+    return door.run(argc, argv, [&]() -> int {
+        if (param->parsed() && param_op == "list") return cmd_param_list();
+        if (const int refused = check_arguments(mode_name_arg, set->parsed(), sp, param->parsed(), param_op, param_name,
+                                                param_value);
+            refused != 0)
+            return refused;
+        security::SipHashKey key{};
+        try {
+            key = mht::hostcan::key_or_development(key_file);
+        } catch (const mht::hostcan::KeyFileError& e) {
+            return bad_input(std::string("--key ") + e.what());
         }
-        if (param->parsed()) return cmd_param(console, param_op, param_name, param_value);
-        if (monitor->parsed()) return cmd_monitor(console, count);
-        if (provision->parsed()) return cmd_provision(console, key);
-        return 2;
-    } catch (const mht::hostcan::CanError& e) {
-        return bad_input(std::string("--can: ") + e.what());
-    }
+        if (key_cmd->parsed()) {
+            std::printf("key fingerprint 0x%08X%s\n", security::key_fingerprint(key), key_file.empty() ? " (development key)" : "");
+            return 0;
+        }
+        if (provision->parsed() && key_file.empty()) return bad_input("provision: give the robot's key with --key FILE");
+        if (iface.empty()) return bad_input("--can IFACE is required");
+        try {
+            mht::hostcan::SocketCanBus bus(iface);
+            OperatorConsole console(bus, key);
+            std::signal(SIGINT, on_signal);
+            std::signal(SIGTERM, on_signal);
+            if (status->parsed()) return cmd_status(console);
+            if (mode->parsed()) return cmd_mode(console, mode_name_arg);
+            if (estop->parsed()) return cmd_estop(console);
+            if (set->parsed()) return cmd_set(console, sp);
+            if (param->parsed() && (param_op == "save" || param_op == "store")) {
+                if (!param_name.empty()) return bad_input("param " + param_op + ": takes no NAME");
+                return cmd_param_save(console, param_op == "store");
+            }
+            if (param->parsed()) return cmd_param(console, param_op, param_name, param_value);
+            if (monitor->parsed()) return cmd_monitor(console, count);
+            if (provision->parsed()) return cmd_provision(console, key);
+            return 2;
+        } catch (const mht::hostcan::CanError& e) {
+            return bad_input(std::string("--can: ") + e.what());
+        }
+    });
 }
