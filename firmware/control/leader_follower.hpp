@@ -77,14 +77,14 @@ constexpr Q16 products_difference(Q16 a, Q16 b, Q16 c, Q16 d) {
 // calibrations, as the paper's robot gains served its simulation.
 template <class T>
 struct LeaderFollowerParams {
-    T kp_x = num<T>(0.8659);  // K_Px, (m/s)/m
-    T ki_x = num<T>(0.0);     // K_Ix, (m/s)/(m s)
+    T kp_x = num<T>(0.989);     // K_Px, (m/s)/m
+    T ki_x = num<T>(0.001357);  // K_Ix, (m/s)/(m s)
     T kd_x = num<T>(0.0);   // K_Dx, (m/s)/(m/s)
-    T kp_y = num<T>(0.1466);  // K_Py, (rad/s)/m
-    T ki_y = num<T>(0.01126); // K_Iy, (rad/s)/(m s)
+    T kp_y = num<T>(0.2062);    // K_Py, (rad/s)/m
+    T ki_y = num<T>(0.0008623); // K_Iy, (rad/s)/(m s)
     T kd_y = num<T>(0.0);   // K_Dy, (rad/s)/(m/s)
-    T dead_zone_x = num<T>(0.03092);  // m
-    T dead_zone_y = num<T>(0.03527);  // m (2 deg at 1 m)
+    T dead_zone_x = num<T>(0.03075);  // m
+    T dead_zone_y = num<T>(0.03233);  // m (2 deg at 1 m)
     T max_speed = num<T>(kPhysicalEnvelope.max_speed_mps);           // m/s
     T max_turn_rate = num<T>(kPhysicalEnvelope.max_turn_rate_radps);  // rad/s
     T derivative_tau = num<T>(0.05);  // s, low-pass on de/dt

@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "firmware/app/param_fields.hpp"
+#include "firmware/params/param_fields.hpp"
 
 namespace mht::ctl {
 

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "host_sim/plant/calibration.hpp"
 #include "host_sim/plant/calibration_file.hpp"
@@ -154,7 +155,12 @@ PlantCalibration parse_calibration(const std::string& text, const std::string& f
     c.leg.knee_max_rad = -5.0 * kDeg;
     if (!(c.wheel.hydraulic.valve.dead_band_v < c.wheel.hydraulic.valve.rail_v))
         r.fail("/parameters/wheel.valve.dead_band_v", "must be below the 12 V rail");
-    derive_drive_limits(c, kDefaultGeometry);
+    try {
+        derive_drive_limits(c, kDefaultGeometry);
+    } catch (const std::logic_error& e) {
+        // The parameters are each plausible but cannot meet the open-loop targets together.
+        r.fail("/targets", std::string(e.what()) + " (the ground and drive parameters cannot meet the targets)");
+    }
     return c;
 }
 

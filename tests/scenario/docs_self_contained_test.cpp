@@ -32,9 +32,6 @@ TEST(Docs, NeverPointOutsideTheRepository) {
         }
         if (!it->is_regular_file() || !is_project_text(it->path())) continue;
         if (it->path().filename() == "docs_self_contained_test.cpp") continue;  // names the strings
-        // Its first comment still names DESIGN.md: the file belongs to the parameter work
-        // (issue 16 item 5) under way on another branch. Remove this exemption when it lands.
-        if (fs::relative(it->path(), root) == "firmware/app/params.hpp") continue;
         ++scanned;
         std::ifstream in(it->path());
         std::string line;

@@ -1,7 +1,10 @@
 // The defaults, ranges and ids of every parameter as they were before the table moved to
 // tools/params/params.py (dumped from the hand-written firmware/app/param_fields.hpp and the
 // structs' initialisers at commit 053579e): the generated table must reproduce them bit for bit,
-// and an id must keep its name (it is the bus address and the flash key).
+// and an id must keep its name (it is the bus address and the flash key). One deliberate
+// change since: the paper law's gains and dead-zones (lf.kp_x .. lf.dead_zone_y) are the
+// values tools/calibrate-twin fitted jointly with the hydraulic twin
+// (host_sim/plant/calibrations/FIT_REPORT.md).
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -54,14 +57,14 @@ constexpr Before kBefore[] = {
     {28, "imu.time_constant", "s", 1, 0.01, 100, 65536, 655, 6553600},
     {29, "imu.accel_gate", "1", 0.20000000000000001, 0.01, 1, 13107, 655, 65536},
     {30, "imu.gravity", "m/s^2", 9.8066499999999994, 9, 10.5, 642689, 589824, 688128},
-    {31, "lf.kp_x", "1/s", 1, 0, 100, 65536, 0, 6553600},
-    {32, "lf.ki_x", "1/s^2", 0, 0, 100, 0, 0, 6553600},
+    {31, "lf.kp_x", "1/s", 0.98899999999999999, 0, 100, 64815, 0, 6553600},
+    {32, "lf.ki_x", "1/s^2", 0.0013569999999999999, 0, 100, 89, 0, 6553600},
     {33, "lf.kd_x", "1", 0, 0, 100, 0, 0, 6553600},
-    {34, "lf.kp_y", "rad/(m s)", 2, 0, 100, 131072, 0, 6553600},
-    {35, "lf.ki_y", "rad/(m s^2)", 0.29999999999999999, 0, 100, 19661, 0, 6553600},
+    {34, "lf.kp_y", "rad/(m s)", 0.20619999999999999, 0, 100, 13514, 0, 6553600},
+    {35, "lf.ki_y", "rad/(m s^2)", 0.00086229999999999998, 0, 100, 57, 0, 6553600},
     {36, "lf.kd_y", "rad/m", 0, 0, 100, 0, 0, 6553600},
-    {37, "lf.dead_zone_x", "m", 0.029999999999999999, 0, 5, 1966, 0, 327680},
-    {38, "lf.dead_zone_y", "m", 0.035000000000000003, 0, 5, 2294, 0, 327680},
+    {37, "lf.dead_zone_x", "m", 0.03075, 0, 5, 2015, 0, 327680},
+    {38, "lf.dead_zone_y", "m", 0.032329999999999998, 0, 5, 2119, 0, 327680},
     {39, "lf.max_speed", "m/s", 0.44, 0, 5, 28836, 0, 327680},
     {40, "lf.max_turn_rate", "rad/s", 0.31415926535897931, 0, 3, 20589, 0, 196608},
     {41, "lf.derivative_tau", "s", 0.050000000000000003, 0, 10, 3277, 0, 655360},

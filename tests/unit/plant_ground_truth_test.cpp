@@ -207,15 +207,14 @@ TEST(KinematicGroundTruth, AJammedWheelSlidesAtTheChassisSpeed) {
     const double v = plant.state().v_mps;
     ASSERT_GT(v, 0.1);
     // The jammed wheel's contact slides at its centre's speed (the chassis', less the yaw its
-    // drag causes times its lateral offset); the driven ones creep only by their traction
-    // slip, backwards.
+    // drag causes times its lateral offset); the driven ones carry their traction in the
+    // tread's deflection (tyre_traction.hpp, below the static share), so they hardly slide.
     const WheelTruth& jammed = t.wheels[static_cast<size_t>(Leg::RL)];
     const double centre_speed = v - plant.state().omega_radps * kDefaultGeometry.hip_y_m;
     EXPECT_NEAR(jammed.slip_long_mps, centre_speed, 0.02 * v);
     for (Leg l : {Leg::FL, Leg::FR, Leg::RR}) {
         const double s = t.wheels[static_cast<size_t>(l)].slip_long_mps;
-        EXPECT_LT(s, 0.0);
-        EXPECT_GT(s, -0.1 * v);
+        EXPECT_LT(std::abs(s), 0.1 * v);
     }
 }
 

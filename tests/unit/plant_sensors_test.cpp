@@ -60,15 +60,33 @@ TEST(LeaderCamera, NoiseHasThePaperSigmas) {
     EXPECT_NEAR(sb / n, 0.0, 0.0005);
 }
 
-TEST(LeaderCamera, NoFrameOutsideThePanRange) {
+TEST(LeaderCamera, SeesTheBallOnlyInsideTheFieldOfViewAboutThePanAngle) {
     LeaderCamera cam(1, 0.0);
-    cam.capture(2.0, 158.0 * kDeg);
-    const uint32_t inside = cam.newest_delivered(10.0)->sequence;
-    cam.capture(2.0, 160.0 * kDeg);
-    cam.capture(2.0, -170.0 * kDeg);
-    EXPECT_EQ(cam.newest_delivered(20.0)->sequence, inside);
-    cam.capture(2.0, -150.0 * kDeg);
-    EXPECT_EQ(cam.newest_delivered(30.0)->sequence, inside + 1);
+    const CameraParams& p = cam.params();
+    cam.capture(2.0, 0.9 * p.half_field_of_view_rad);  // in view: seen
+    EXPECT_GT(cam.newest_delivered(10.0)->quality, 0);
+    cam.capture(2.0, 1.2 * p.half_field_of_view_rad);  // the pan has slewed 2 deg: still out of view
+    EXPECT_EQ(cam.newest_delivered(20.0)->quality, 0);
+}
+
+TEST(LeaderCamera, PanSlewsAtItsRateLimitAndStopsAtItsRange) {
+    LeaderCamera cam(1, 0.0);
+    const CameraParams& p = cam.params();
+    const double step = p.pan_rate_limit_radps / p.frame_rate_hz;  // per frame
+    // A leader that walks round the robot slower than the pan can slew stays in view.
+    double bearing = 0.0;
+    int frames = 0;
+    while (bearing < p.pan_limit_rad) {
+        cam.capture(2.0, bearing);
+        ASSERT_GT(cam.newest_delivered(1e6)->quality, 0) << "lost at " << bearing / kDeg << " deg";
+        bearing += 0.8 * step;
+        ++frames;
+    }
+    EXPECT_NEAR(cam.pan_rad(), p.pan_limit_rad, 2.0 * step);
+    // Beyond the pan's range plus half the field of view, no ball is seen.
+    cam.capture(2.0, p.pan_limit_rad + 1.1 * p.half_field_of_view_rad);
+    EXPECT_EQ(cam.newest_delivered(1e7)->quality, 0);
+    EXPECT_GT(frames, 90);  // the walk really went round
 }
 
 TEST(Seed, SameSeedSameNoiseOtherSeedOtherNoise) {

@@ -98,8 +98,11 @@ TEST(Plant, StartsInTheNeutralPostureAtRest) {
     SkidSteerPlant plant(physical_calibration(), kDefaultGeometry, TerrainProfile::flat(), kNeutralPosture);
     EXPECT_NEAR(plant.posture_height_m(), 0.38, 1e-9);
     EXPECT_NEAR(plant.wheel_separation_m(), 0.60, 1e-9);
-    for (int k = 0; k < 100; ++k) plant.advance(0.01);  // zero volts: nothing moves
-    EXPECT_NEAR(plant.state().x_m, 0.0, 1e-12);
+    // Zero volts: the closed valves hold. Not exactly still: the loaded hips and knees leak
+    // (front and rear legs are not mirror images), so the chassis creeps, within the twin's
+    // closed-valve requirement of 1 mm/s.
+    for (int k = 0; k < 100; ++k) plant.advance(0.01);
+    EXPECT_NEAR(plant.state().x_m, 0.0, 1e-3);
     const ImuTruth imu = plant.imu_truth();
     EXPECT_NEAR(imu.specific_force_mps2.z, 9.81, 1e-9);
 }

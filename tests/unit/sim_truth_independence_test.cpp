@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "firmware/app/control_step.hpp"
-#include "firmware/app/params.hpp"
+#include "firmware/params/params.hpp"
 #include "host_sim/can/in_process_bus.hpp"
 #include "host_sim/plant/calibration.hpp"
 #include "host_sim/scenario/scenario.hpp"
