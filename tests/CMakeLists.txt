@@ -38,3 +38,13 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
     set_tests_properties(vcan_vm_smoke PROPERTIES LABELS vm TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
 add_subdirectory(fuzz)
+
+# Behaviour guard (issue 16): every scenario x calibration x controller (seed 1) and the fault
+# table's runs give byte-identical metrics.json (less wall_time_s) and timeseries.csv to the
+# digests in tests/digests/behaviour.sha256. Re-record after a meant change: tools/record-digests
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME behaviour_digests
+         COMMAND ${PROJECT_SOURCE_DIR}/tools/record-digests --check --sim $<TARGET_FILE:mht_sim>)
+add_test(NAME behaviour_digests_detect_change
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/digests/check_digests_detects_change.sh $<TARGET_FILE:mht_sim>)
+set_tests_properties(behaviour_digests behaviour_digests_detect_change PROPERTIES LABELS scenario TIMEOUT 300)
