@@ -25,8 +25,17 @@ mht_add_test_dir(reference reference)
 
 # Nothing in the firmware library allocates, throws or reaches for the C++ runtime.
 add_test(NAME firmware_links_no_allocation
-         COMMAND ${PROJECT_SOURCE_DIR}/tests/check_no_allocation.sh $<TARGET_FILE:mht_firmware>)
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/check_no_allocation.sh $<TARGET_FILE:mht_core>
+                 $<TARGET_FILE:mht_control> $<TARGET_FILE:mht_io> $<TARGET_FILE:mht_params>
+                 $<TARGET_FILE:mht_firmware>)
 set_tests_properties(firmware_links_no_allocation PROPERTIES LABELS unit)
+
+# The layers' include direction (tools/check-layering), and proof that it rejects an upward
+# include planted in a copy of the tree.
+add_test(NAME layering_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check-layering)
+add_test(NAME layering_check_rejects_upward_include
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/layering/check_layering_rejects.sh)
+set_tests_properties(layering_check layering_check_rejects_upward_include PROPERTIES LABELS unit)
 
 add_subdirectory(bench)
 add_subdirectory(can)

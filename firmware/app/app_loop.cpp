@@ -2,7 +2,7 @@
 
 #include "firmware/app/control_step.hpp"
 #include "firmware/app/params.hpp"
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/step_io.hpp"
 #include "hal/hal.hpp"
 
 namespace mht {

@@ -32,12 +32,12 @@
 
 #include <cstdint>
 
-#include "firmware/app/fault_monitor.hpp"
+#include "firmware/estimation/fault_monitor.hpp"
 #include "firmware/app/mode_machine.hpp"
 #include "firmware/app/param_validation.hpp"
 #include "firmware/app/params.hpp"
-#include "firmware/app/step_io.hpp"
-#include "firmware/app/time_units.hpp"
+#include "firmware/core/step_io.hpp"
+#include "firmware/core/time_units.hpp"
 #include "firmware/control/diff_drive.hpp"
 #include "firmware/control/enhanced_follower.hpp"
 #include "firmware/control/joint_pid.hpp"

@@ -27,8 +27,8 @@
 
 #include <cstdint>
 
-#include "firmware/app/modes.hpp"
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/modes.hpp"
+#include "firmware/core/step_io.hpp"
 
 namespace mht {
 

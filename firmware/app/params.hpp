@@ -8,8 +8,8 @@
 // All durations are seconds; ControlStep converts them to microseconds once, when set.
 #pragma once
 
-#include "firmware/app/fault_monitor.hpp"
-#include "firmware/app/step_io.hpp"
+#include "firmware/estimation/fault_monitor.hpp"
+#include "firmware/core/step_io.hpp"
 #include "firmware/control/enhanced_follower.hpp"
 #include "firmware/control/joint_pid.hpp"
 #include "firmware/control/leader_follower.hpp"

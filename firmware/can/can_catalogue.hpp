@@ -10,8 +10,8 @@
 
 #include <cstdint>
 
-#include "firmware/app/modes.hpp"
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/modes.hpp"
+#include "firmware/core/step_io.hpp"
 #include "firmware/can/can_spec.hpp"
 #include "firmware/math/q16.hpp"
 

@@ -13,7 +13,7 @@
 
 #include <cstdint>
 
-#include "firmware/app/modes.hpp"
+#include "firmware/core/modes.hpp"
 #include "firmware/can/can_receiver.hpp"
 
 namespace mht::can {

@@ -44,7 +44,7 @@
 
 #include <cstdint>
 
-#include "firmware/app/modes.hpp"
+#include "firmware/core/modes.hpp"
 #include "firmware/control/command_shaper.hpp"
 #include "firmware/control/leader_estimator.hpp"
 #include "firmware/control/pid_terms.hpp"

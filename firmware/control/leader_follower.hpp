@@ -45,7 +45,7 @@
 
 #include <cstdint>
 
-#include "firmware/app/modes.hpp"
+#include "firmware/core/modes.hpp"
 #include "firmware/control/filtered_derivative.hpp"
 #include "firmware/control/pid_terms.hpp"
 #include "firmware/math/q16.hpp"

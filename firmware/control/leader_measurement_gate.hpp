@@ -25,7 +25,7 @@
 
 #include <cstdint>
 
-#include "firmware/app/time_units.hpp"
+#include "firmware/core/time_units.hpp"
 #include "firmware/math/scalar.hpp"
 
 namespace mht {

@@ -23,8 +23,8 @@
 
 #include <cstdint>
 
-#include "firmware/app/modes.hpp"
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/modes.hpp"
+#include "firmware/core/step_io.hpp"
 #include "firmware/control/posture_leg_inverse.hpp"
 #include "firmware/estimation/posture_estimate.hpp"
 #include "firmware/math/q16.hpp"

@@ -19,7 +19,7 @@
 // LSB (0.04 deg) of error, and the filter would stall there.
 #pragma once
 
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/step_io.hpp"
 #include "firmware/control/pid_terms.hpp"
 #include "firmware/math/q16.hpp"
 #include "firmware/math/scalar.hpp"

@@ -14,7 +14,7 @@
 // higher.)
 #pragma once
 
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/step_io.hpp"
 #include "firmware/math/q16.hpp"
 #include "firmware/math/scalar.hpp"
 #include "firmware/robot/chassis_geometry.hpp"

@@ -1,6 +1,5 @@
 #include "firmware/security/boot_epoch.hpp"
 
-#include "firmware/storage/param_store.hpp"
 #include "firmware/storage/record.hpp"
 
 namespace mht::security {

@@ -14,7 +14,7 @@
 
 #include <cstdint>
 
-#include "firmware/app/modes.hpp"
+#include "firmware/core/modes.hpp"
 #include "firmware/app/param_validation.hpp"
 #include "firmware/app/params.hpp"
 #include "firmware/storage/flash.hpp"
@@ -27,11 +27,6 @@ inline constexpr uint32_t kParamMagic = 0x5052484Du;  // "MHRP" little-endian
 struct ParamStoreLayout {
     uint32_t bank_sector[2];
 };
-
-// a is a later sequence number than b (serial-number arithmetic, RFC 1982 style).
-constexpr bool sequence_newer(uint32_t a, uint32_t b) {
-    return static_cast<int32_t>(a - b) > 0;
-}
 
 struct BankState {
     RecordStatus record = RecordStatus::Blank;

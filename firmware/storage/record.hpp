@@ -25,6 +25,11 @@
 
 namespace mht::storage {
 
+// a is a later sequence number than b (serial-number arithmetic, RFC 1982 style).
+constexpr bool sequence_newer(uint32_t a, uint32_t b) {
+    return static_cast<int32_t>(a - b) > 0;
+}
+
 inline constexpr uint32_t kRecordHeaderBytes = 16;
 inline constexpr uint32_t kRecordCommitBytes = kPhraseBytes;
 inline constexpr uint32_t kRecordCommitMarker = 0x5AFEC0DEu;

@@ -14,7 +14,7 @@
 #include "firmware/app/app_loop.hpp"
 #include "firmware/app/can_io.hpp"
 #include "firmware/app/command_auth_boot.hpp"
-#include "firmware/app/time_units.hpp"
+#include "firmware/core/time_units.hpp"
 #include "hal/k64f/clock.hpp"
 #include "hal/k64f/flexcan.hpp"
 #include "hal/k64f/ftfe_flash.hpp"

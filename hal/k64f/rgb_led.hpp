@@ -3,7 +3,7 @@
 // ESTOP magenta.
 #pragma once
 
-#include "firmware/app/modes.hpp"
+#include "firmware/core/modes.hpp"
 
 namespace mht::k64f {
 

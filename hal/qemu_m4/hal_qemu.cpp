@@ -1,7 +1,7 @@
 // hal.hpp for QEMU mps2-an386: SysTick for time and the control period, semihosting for I/O.
 #include "hal/hal.hpp"
 
-#include "firmware/app/time_units.hpp"
+#include "firmware/core/time_units.hpp"
 #include "hal/qemu_m4/hal_qemu.hpp"
 #include "hal/qemu_m4/semihosting.hpp"
 #include "toolchain/armv7m.hpp"

@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/step_io.hpp"
 #include "firmware/math/q16.hpp"
 #include "toolchain/armv7m.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "firmware/app/time_units.hpp"
+#include "firmware/core/time_units.hpp"
 
 namespace mht::hostcan {
 

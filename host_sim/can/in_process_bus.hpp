@@ -15,7 +15,7 @@
 #include <cstdint>
 
 #include "firmware/app/can_io.hpp"
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/step_io.hpp"
 #include "host_sim/can/memory_bus.hpp"
 #include "host_sim/can/plant_node.hpp"
 #include "host_sim/faults/frame_loss.hpp"

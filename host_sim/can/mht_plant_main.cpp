@@ -29,7 +29,7 @@
 #include <string>
 #include <thread>
 
-#include "firmware/app/time_units.hpp"
+#include "firmware/core/time_units.hpp"
 #include "host_sim/can/candump_log.hpp"
 #include "host_sim/can/plant_node.hpp"
 #include "host_sim/can/socketcan_bus.hpp"

@@ -14,7 +14,7 @@
 
 #include <cstdint>
 
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/step_io.hpp"
 #include "firmware/can/can_frame.hpp"
 #include "firmware/can/can_receiver.hpp"
 #include "firmware/can/can_transmitter.hpp"

@@ -17,7 +17,7 @@
 #include "firmware/app/app_loop.hpp"
 #include "firmware/app/can_io.hpp"
 #include "firmware/app/command_auth_boot.hpp"
-#include "firmware/app/time_units.hpp"
+#include "firmware/core/time_units.hpp"
 #include "hal/hal.hpp"
 #include "host_sim/can/fw_host.hpp"
 #include "host_sim/flash_emulator/flash_emulator.hpp"

@@ -1,4 +1,4 @@
-// A firmware fault code (firmware/app/modes.hpp: family base + joint index) as a name for
+// A firmware fault code (firmware/core/modes.hpp: family base + joint index) as a name for
 // metrics.json and messages: 0x0105 -> "JOINT_STUCK FR_wheel", 0x0400 -> "IMU_DROPOUT".
 #pragma once
 
@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "firmware/app/modes.hpp"
+#include "firmware/core/modes.hpp"
 #include "firmware/robot/conventions.hpp"
 
 namespace mht::sim {

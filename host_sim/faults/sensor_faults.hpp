@@ -4,7 +4,7 @@
 // no ImuGyro/ImuAccel frame is sent. stuck-joint acts on the plant instead (Plant::jam_joint).
 #pragma once
 
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/step_io.hpp"
 #include "firmware/math/q16.hpp"
 #include "host_sim/faults/fault_plan.hpp"
 

@@ -5,7 +5,7 @@
 #include <array>
 #include <cstdint>
 
-#include "firmware/app/modes.hpp"
+#include "firmware/core/modes.hpp"
 #include "firmware/robot/conventions.hpp"
 
 namespace mht::sim {

@@ -11,7 +11,7 @@
 #include <memory>
 #include <vector>
 
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/step_io.hpp"
 #include "firmware/math/q16.hpp"
 #include "host_sim/faults/fault_plan.hpp"
 #include "host_sim/faults/leader_fault_filter.hpp"

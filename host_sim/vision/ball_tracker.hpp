@@ -8,7 +8,7 @@
 // drops back to SEARCHING and searches the whole image in that same frame, so a ball that
 // reappears anywhere is found on the first frame it is clean).
 //
-// Quality, 0..255 (the leader measurement's quality byte in firmware/app/step_io.hpp):
+// Quality, 0..255 (the leader measurement's quality byte in firmware/core/step_io.hpp):
 //   255 * (edge inliers / rays cast) * 1 / (1 + rms_px^2) * size score
 // where the size score ramps from 0 at min_radius_px to 1 at 3 * min_radius_px. 0 means no
 // usable measurement (range and bearing are meaningless); a partially hidden ball scores about

@@ -12,7 +12,7 @@
 #include <ostream>
 #include <string>
 
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/step_io.hpp"
 
 namespace mht::vision {
 
@@ -28,7 +28,7 @@ struct TrackerMeasurement {
 };
 
 // The firmware's leader input for one camera frame. sequence increments per frame so the
-// control step acts once per new frame (firmware/app/step_io.hpp).
+// control step acts once per new frame (firmware/core/step_io.hpp).
 LeaderMeasurement<double> to_leader_measurement(const TrackerMeasurement& m, uint32_t sequence);
 
 class MeasurementSink {

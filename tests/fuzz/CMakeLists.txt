@@ -21,7 +21,8 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
     # Every UB report is fatal, so libFuzzer stops at it and saves the input.
     set(MHT_FUZZ_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all
                           -fno-omit-frame-pointer)
-    file(GLOB_RECURSE MHT_FIRMWARE_SOURCES CONFIGURE_DEPENDS ${MHT_REPO}/firmware/*.cpp)
+    set(MHT_FW ${MHT_REPO}/firmware)
+    include(${MHT_FW}/sources.cmake)
     add_library(mht_firmware_fuzz STATIC ${MHT_FIRMWARE_SOURCES})
     target_include_directories(mht_firmware_fuzz PUBLIC ${MHT_REPO})
     target_compile_options(mht_firmware_fuzz PUBLIC ${MHT_FUZZ_SANITIZE} -g -O1

@@ -4,7 +4,7 @@
 
 #include "firmware/app/control_step.hpp"
 #include "firmware/app/mode_machine.hpp"
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/step_io.hpp"
 #include "firmware/math/q16.hpp"
 #include "tests/fuzz/fuzz_bytes.hpp"
 

@@ -1,6 +1,6 @@
 // The QEMU HAL's clock: ten wait_for_tick() calls span ten control periods of now_us(), and
 // now_us() never goes backwards. Run with -icount shift=0, so virtual time is exact.
-#include "firmware/app/time_units.hpp"
+#include "firmware/core/time_units.hpp"
 #include "hal/hal.hpp"
 #include "hal/qemu_m4/hal_qemu.hpp"
 #include "hal/qemu_m4/semihosting.hpp"

@@ -9,7 +9,7 @@
 
 #include <cstdint>
 
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/step_io.hpp"
 #include "firmware/math/q16.hpp"
 
 namespace mht::pil {

@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "firmware/app/modes.hpp"
+#include "firmware/core/modes.hpp"
 #include "firmware/robot/conventions.hpp"
 
 namespace mht {

@@ -22,8 +22,8 @@
 
 #include <cstdint>
 
-#include "firmware/app/modes.hpp"
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/modes.hpp"
+#include "firmware/core/step_io.hpp"
 #include "firmware/math/scalar.hpp"
 #include "firmware/robot/conventions.hpp"
 
