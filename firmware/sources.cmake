@@ -37,9 +37,14 @@ set(MHT_PARAMS_SOURCES
     ${MHT_FW}/storage/param_store.cpp)
 set(MHT_APP_SOURCES
     ${MHT_FW}/app/app_loop.cpp
+    ${MHT_FW}/app/auth_service.cpp
     ${MHT_FW}/app/can_io.cpp
     ${MHT_FW}/app/command_auth_boot.cpp
     ${MHT_FW}/app/control_step.cpp
+    ${MHT_FW}/app/operator_input.cpp
+    ${MHT_FW}/app/param_service.cpp
+    ${MHT_FW}/app/sensor_inputs.cpp
+    ${MHT_FW}/app/transmit_schedule.cpp
     ${MHT_FW}/app/version.cpp)
 set(MHT_FIRMWARE_SOURCES ${MHT_CORE_SOURCES} ${MHT_CONTROL_SOURCES} ${MHT_IO_SOURCES}
     ${MHT_PARAMS_SOURCES} ${MHT_APP_SOURCES})

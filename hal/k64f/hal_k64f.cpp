@@ -52,7 +52,7 @@ void init() {
     k64f::led_show(Mode::Idle);
     k64f::pit_init(kControlRateHzInt);
     board.can_ready = k64f::can_init();
-    g_can_io.attach_step(&app_control_step());
+    g_can_io.use_posture_default(app_control_step().params().posture_default);
     // Command key and boot epoch from the FTFE window (hal/k64f/ftfe_flash.hpp), before the
     // first frame is received, so no command is checked against a stale epoch. The epoch erase
     // (up to ~115 ms) runs under the 100 ms watchdog: ftfe_flash.cpp feeds it while it waits.
@@ -66,7 +66,7 @@ void init() {
     // The saved parameter set (ParamSave) before the first control step; the outcome goes out
     // in the first tick's ParamSaveResult. Only reads: no flash stall at boot.
     const storage::ParamStoreLayout params{{k64f::kParamSectors[0], k64f::kParamSectors[1]}};
-    board.params = g_can_io.boot_param_store(k64f::ftfe_flash_device(), params).outcome;
+    board.params = g_can_io.boot_param_store(k64f::ftfe_flash_device(), params, app_control_step()).outcome;
 }
 
 uint32_t now_us() { return k64f::pit_now_us(); }
@@ -84,6 +84,7 @@ void read_inputs(StepInputs<Q16>& inputs) {
         k64f::CanFrame frame;
         while (k64f::can_receive(frame)) g_can_io.receive(frame, k64f::pit_now_us());
     }
+    g_can_io.serve_params(app_control_step());
     g_can_io.fill_inputs(inputs, k64f::pit_now_us());
 }
 

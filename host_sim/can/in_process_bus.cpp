@@ -8,9 +8,10 @@ namespace mht::hostcan {
 
 InProcessBus::InProcessBus(sim::SimSession& session, ControlStep<Q16>* step)
     : session_(session),
+      step_(step),
       plant_(static_cast<int>(std::lround(session.config().heartbeat_period_s / kControlPeriodS))),
       loss_(session.faults().frame_loss(), session.config().seed) {
-    firmware_.attach_step(step);
+    if (step_ != nullptr) firmware_.use_posture_default(step_->params().posture_default);
     firmware_.set_report_every_tick(true);  // as mht_fw_host in lockstep
     // One boot, keyed before the first frame: the simulated operator signs its commands as
     // mht_plant's does over vcan (the key never leaves this process: the development key).
@@ -37,6 +38,7 @@ void InProcessBus::read_inputs(StepInputs<Q16>& in) {
         firmware_.receive(f, now);
         ++frames_;
     }
+    if (step_ != nullptr) firmware_.serve_params(*step_);
     firmware_.fill_inputs(in, now);
 }
 

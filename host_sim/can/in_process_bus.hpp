@@ -38,6 +38,7 @@ public:
 
 private:
     sim::SimSession& session_;
+    ControlStep<Q16>* step_;
     PlantNode plant_;
     CanIo firmware_;
     MemoryBus bus_;  // a = plant side, b = firmware side

@@ -85,7 +85,7 @@ void boot_params() {
                                         "blank (never saved): defaults",
                                         "CORRUPT (no usable bank): defaults, reported in ParamSaveResult",
                                         "none"};
-    const storage::ParamLoadReport r = g_io.boot_param_store(g_flash->device(), kParamLayout);
+    const storage::ParamLoadReport r = g_io.boot_param_store(g_flash->device(), kParamLayout, app_control_step());
     std::fprintf(stderr, "mht_fw_host: flash %s: parameters %s, sequence %u\n", g_config.flash_path.c_str(),
                  state[static_cast<int>(g_io.param_store_state())], r.sequence);
 }
@@ -126,7 +126,7 @@ namespace mht::hal {
 using namespace mht::hostcan;
 
 void init() {
-    g_io.attach_step(&app_control_step());
+    g_io.use_posture_default(app_control_step().params().posture_default);
     g_io.set_report_every_tick(g_config.clock == Clock::Lockstep);
     boot_auth();
     g_start = std::chrono::steady_clock::now();
@@ -187,6 +187,7 @@ void read_inputs(StepInputs<Q16>& inputs) {
     while (bus().receive(f, 0)) g_io.receive(f, now_us());
     // After receive(): error frames and traffic of this tick have updated the bus state.
     g_io.set_bus_off(bus().bus_off(), now_us());
+    g_io.serve_params(app_control_step());
     g_io.fill_inputs(inputs, now_us());
 }
 

@@ -72,7 +72,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     uint32_t now_us = in.u32();
     ControlStep<Q16> step(default_params<Q16>());
     CanIo io;
-    io.attach_step(&step);
+    io.use_posture_default(step.params().posture_default);
     io.set_auth_key(kFuzzKey, kFuzzEpoch);
     uint32_t tag_counter = 0;
     uint32_t accepted_at_last_tick = 0;
@@ -83,6 +83,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
     auto tick = [&] {
         StepInputs<Q16> inputs;
+        io.serve_params(step);  // between ticks, as the App does
         io.fill_inputs(inputs, next_tick_us);
         const uint32_t accepted = io.auth_counts().accepted;
         MHT_FUZZ_CHECK(inputs.command.mode_request == ModeRequest::None || accepted > accepted_at_last_tick);

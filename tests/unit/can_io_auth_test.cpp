@@ -103,7 +103,7 @@ TEST(CanIoAuth, AValidTagReleasesTheCommandAndTheSessionIsReported) {
 TEST(CanIoAuth, ForgedReplayedStaleAndUntaggedCommandsAreRefusedCountedAndNeverActedOn) {
     ControlStep<Q16> step(default_params<Q16>());
     CanIo io;
-    io.attach_step(&step);
+    io.use_posture_default(step.params().posture_default);
     io.set_auth_key(kKey, kEpoch);
     Console op;
     Console forger;
@@ -144,6 +144,7 @@ TEST(CanIoAuth, ForgedReplayedStaleAndUntaggedCommandsAreRefusedCountedAndNeverA
     w.param_id = static_cast<uint8_t>(kp);
     w.value = Q16::from_double(7.5);
     forger.command(io, w, 50000);
+    io.serve_params(step);  // between ticks: nothing was queued
     EXPECT_DOUBLE_EQ(step.params().lf.kp_x.to_double(), kp_before);
 
     // Untagged: a command replaced by the next before its tag; the next one is released.

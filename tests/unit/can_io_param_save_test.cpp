@@ -1,5 +1,5 @@
 // Parameters that survive power loss, end to end in the firmware's CAN I/O
-// (firmware/app/can_io.hpp, boot_param_store + ParamSave): a ParamWrite saved with ParamSave is
+// (firmware/app/param_service.hpp through CanIo: boot_param_store, ParamSave served between ticks): a ParamWrite saved with ParamSave is
 // in force after a reboot on the same flash (the emulator's file reopened); saving is refused
 // while the robot drives and without a verified AuthTag; a virgin flash boots the defaults
 // with no fault; corrupted banks boot the defaults and are reported in ParamSaveResult.
@@ -98,9 +98,9 @@ struct Robot {
 
     explicit Robot(const std::string& path)
         : flash(std::make_unique<sim::FlashEmulator>(path, kSectors)) {
-        io.attach_step(&rig.step);
+        io.use_posture_default(rig.step.params().posture_default);
         io.set_auth_key(kKey, kEpoch);
-        boot = io.boot_param_store(flash->device(), kLayout);
+        boot = io.boot_param_store(flash->device(), kLayout, rig.step);
     }
     double kp_x() const { return rig.step.params().lf.kp_x.to_double(); }
 };
@@ -121,10 +121,12 @@ TEST_F(CanIoParamSave, AWrittenValueSavedWithParamSaveIsInForceAfterARebootOnThe
         EXPECT_EQ(boot->store, ParamStoreState::Blank);
         Console op;
         op.write(robot.io, kKpX, kp_new);
+        robot.io.serve_params(robot.rig.step);  // between ticks
         EXPECT_NEAR(robot.kp_x(), kp_new, 1e-4);
         EXPECT_TRUE(robot.io.params_unsaved());
         save_result(robot.io);  // the read-back
         op.save(robot.io);
+        robot.io.serve_params(robot.rig.step);  // between ticks
         const auto saved = save_result(robot.io);
         ASSERT_TRUE(saved.has_value());
         EXPECT_EQ(saved->outcome, ParamSaveOutcome::Saved);
@@ -134,6 +136,7 @@ TEST_F(CanIoParamSave, AWrittenValueSavedWithParamSaveIsInForceAfterARebootOnThe
         // mht_ctl sends each event frame twice: the copy is answered without another erase.
         const uint64_t ops = robot.flash->operations();
         op.save(robot.io);
+        robot.io.serve_params(robot.rig.step);  // between ticks
         const auto again = save_result(robot.io);
         ASSERT_TRUE(again.has_value());
         EXPECT_EQ(again->outcome, ParamSaveOutcome::Saved);
@@ -153,7 +156,9 @@ TEST_F(CanIoParamSave, AWrittenValueSavedWithParamSaveIsInForceAfterARebootOnThe
         // A second change and save goes to the other bank with the next sequence.
         Console op;
         op.write(robot.io, kKpX, kp_default);
+        robot.io.serve_params(robot.rig.step);  // between ticks
         op.save(robot.io);
+        robot.io.serve_params(robot.rig.step);  // between ticks
         const auto saved = save_result(robot.io);
         ASSERT_TRUE(saved.has_value());
         EXPECT_EQ(saved->outcome, ParamSaveOutcome::Saved);
@@ -169,12 +174,14 @@ TEST_F(CanIoParamSave, SavingIsRefusedWhileDrivingAndFlashIsNotTouched) {
     save_result(robot.io);
     Console op;
     op.write(robot.io, kKpX, 1.5);
+    robot.io.serve_params(robot.rig.step);  // between ticks
     save_result(robot.io);
     const uint64_t ops = robot.flash->operations();
 
     robot.rig.tick(ModeRequest::Posture);
     ASSERT_EQ(robot.rig.step.mode(), Mode::Posture);
     op.save(robot.io);
+    robot.io.serve_params(robot.rig.step);  // between ticks
     auto r = save_result(robot.io);
     ASSERT_TRUE(r.has_value());
     EXPECT_EQ(r->outcome, ParamSaveOutcome::RefusedActive);
@@ -185,6 +192,7 @@ TEST_F(CanIoParamSave, SavingIsRefusedWhileDrivingAndFlashIsNotTouched) {
     robot.rig.tick(ModeRequest::Follow);
     ASSERT_EQ(robot.rig.step.mode(), Mode::Follow);
     op.save(robot.io);
+    robot.io.serve_params(robot.rig.step);  // between ticks
     r = save_result(robot.io);
     ASSERT_TRUE(r.has_value());
     EXPECT_EQ(r->outcome, ParamSaveOutcome::RefusedActive);
@@ -193,6 +201,7 @@ TEST_F(CanIoParamSave, SavingIsRefusedWhileDrivingAndFlashIsNotTouched) {
     robot.rig.tick(ModeRequest::Idle);
     ASSERT_EQ(robot.rig.step.mode(), Mode::Idle);
     op.save(robot.io);
+    robot.io.serve_params(robot.rig.step);  // between ticks
     r = save_result(robot.io);
     ASSERT_TRUE(r.has_value());
     EXPECT_EQ(r->outcome, ParamSaveOutcome::Saved);
@@ -209,7 +218,9 @@ TEST_F(CanIoParamSave, UntaggedAndForgedSavesAreRefusedCountedAndWriteNothing) {
 
     ParamSaveMsg m;
     op.command(robot.io, m, /*tagged=*/false);  // held for its tag ...
+    robot.io.serve_params(robot.rig.step);  // between ticks
     forger.save(robot.io);                      // ... replaced by a forged one: untagged + forged
+    robot.io.serve_params(robot.rig.step);  // between ticks
     EXPECT_FALSE(save_result(robot.io).has_value());
     EXPECT_EQ(robot.io.auth_counts().untagged, 1u);
     EXPECT_EQ(robot.io.auth_counts().forged, 1u);
@@ -220,10 +231,10 @@ TEST_F(CanIoParamSave, UntaggedAndForgedSavesAreRefusedCountedAndWriteNothing) {
     const std::string keyless_path = temp_flash_path();
     Robot keyless(keyless_path);
     CanIo bare;
-    bare.attach_step(&keyless.rig.step);
-    bare.boot_param_store(keyless.flash->device(), kLayout);
+    bare.boot_param_store(keyless.flash->device(), kLayout, keyless.rig.step);
     save_result(bare);
     op.save(bare);
+    bare.serve_params(keyless.rig.step);  // between ticks
     EXPECT_FALSE(save_result(bare).has_value());
     EXPECT_EQ(bare.auth_counts().no_key, 1u);
     EXPECT_EQ(bare.param_saves_written(), 0u);
@@ -242,6 +253,7 @@ TEST_F(CanIoParamSave, AVirginFlashBootsTheDefaultsWithoutAFault) {
     const uint64_t ops = robot.flash->operations();
     Console op;
     op.save(robot.io, /*query=*/true);
+    robot.io.serve_params(robot.rig.step);  // between ticks
     const auto r = save_result(robot.io);
     ASSERT_TRUE(r.has_value());
     EXPECT_EQ(r->outcome, ParamSaveOutcome::Report);
@@ -255,9 +267,13 @@ TEST_F(CanIoParamSave, CorruptedBanksBootTheDefaultsAndAreReportedNotLatched) {
         Robot robot(path);
         Console op;
         op.write(robot.io, kKpX, 2.5);
+        robot.io.serve_params(robot.rig.step);  // between ticks
         op.save(robot.io);  // bank 0, sequence 1
+        robot.io.serve_params(robot.rig.step);  // between ticks
         op.write(robot.io, kKpX, 3.5);
+        robot.io.serve_params(robot.rig.step);  // between ticks
         op.save(robot.io);  // bank 1, sequence 2
+        robot.io.serve_params(robot.rig.step);  // between ticks
         ASSERT_EQ(robot.io.param_store_sequence(), 2u);
         // One payload bit flipped in each committed record: both fail their CRC.
         std::vector<uint8_t> image = robot.flash->image();
@@ -284,6 +300,7 @@ TEST_F(CanIoParamSave, CorruptedBanksBootTheDefaultsAndAreReportedNotLatched) {
     robot.rig.tick(ModeRequest::Idle);
     Console op;
     op.save(robot.io);
+    robot.io.serve_params(robot.rig.step);  // between ticks
     const auto saved = save_result(robot.io);
     ASSERT_TRUE(saved.has_value());
     EXPECT_EQ(saved->outcome, ParamSaveOutcome::Saved);
@@ -295,11 +312,12 @@ TEST_F(CanIoParamSave, CorruptedBanksBootTheDefaultsAndAreReportedNotLatched) {
 TEST_F(CanIoParamSave, WithoutAStoreSaveIsAnsweredNoStore) {
     test::Rig<Q16> rig;
     CanIo io;
-    io.attach_step(&rig.step);
+    io.use_posture_default(rig.step.params().posture_default);
     io.set_auth_key(kKey, kEpoch);
     EXPECT_FALSE(save_result(io).has_value());  // no boot report without a store
     Console op;
     op.save(io);
+    io.serve_params(rig.step);  // between ticks
     const auto r = save_result(io);
     ASSERT_TRUE(r.has_value());
     EXPECT_EQ(r->outcome, ParamSaveOutcome::NoStore);

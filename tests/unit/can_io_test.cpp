@@ -231,7 +231,7 @@ TEST(CanIo, ParameterWritesAreValidatedAndReadBack) {
     ControlStep<Q16> step(default_params<Q16>());
     CanIo io;
     keyed(io);
-    io.attach_step(&step);
+    io.use_posture_default(step.params().posture_default);
     Bus bus;
     const int kp = find_param_field<Q16>("lf.kp_x");
     ASSERT_GE(kp, 0);
@@ -247,6 +247,9 @@ TEST(CanIo, ParameterWritesAreValidatedAndReadBack) {
     ParamReadMsg r;
     r.param_id = static_cast<uint8_t>(kp);
     io.receive(bus.frame(r), 0);
+    // Queued on receipt, applied between ticks: nothing changes before serve_params().
+    EXPECT_NEAR(step.params().lf.kp_x.to_double(), default_params<double>().lf.kp_x, 1e-4);
+    io.serve_params(step);
 
     EXPECT_NEAR(step.params().lf.kp_x.to_double(), 2.5, 1e-4);
     CanReceiver monitor(kAllNodes);
