@@ -36,7 +36,7 @@ set(MHT_PARAMS_SOURCES
     ${MHT_FW}/storage/param_codec.cpp
     ${MHT_FW}/storage/param_store.cpp)
 set(MHT_APP_SOURCES
-    ${MHT_FW}/app/app_loop.cpp
+    ${MHT_FW}/app/app.cpp
     ${MHT_FW}/app/auth_service.cpp
     ${MHT_FW}/app/can_io.cpp
     ${MHT_FW}/app/command_auth_boot.cpp

@@ -1,5 +1,5 @@
-// The FRDM-K64F firmware image: the firmware's app loop (firmware/app/app_loop.hpp) on this
-// board's HAL. One tick: wait for the PIT period, read inputs, step, write outputs, feed the
+// The FRDM-K64F firmware image: the firmware's App (firmware/app/app.hpp) on this
+// board's HAL. One tick: wait for the PIT period, receive, step, send, feed the
 // watchdog, show the mode, so a step that hangs or overruns for 100 ms resets the board.
 #include "firmware/app/app_loop.hpp"
 

@@ -1,4 +1,5 @@
-// hal.hpp for QEMU mps2-an386: SysTick for time and the control period, semihosting for I/O.
+// hal.hpp for QEMU mps2-an386: SysTick for time and the control period; CAN through the
+// program's port (hal_qemu.hpp), e.g. files over semihosting.
 #include "hal/hal.hpp"
 
 #include "firmware/core/time_units.hpp"
@@ -14,17 +15,17 @@ static_assert(kCountsPerTick - 1u <= armv7m::kSysTickMask, "SysTick reload fits 
 constexpr uint32_t kCountsPerUs = kSysTickHz / 1'000'000u;
 
 volatile uint32_t tick_count = 0;
-InputSource input_source = nullptr;
-OutputSink output_sink = nullptr;
+CanPort port{};
 bool source_exhausted = false;
+BoardConfig config{};
 
 }  // namespace
 
-void set_input_source(InputSource source) {
-    input_source = source;
+void set_can_port(const CanPort& p) {
+    port = p;
     source_exhausted = false;
 }
-void set_output_sink(OutputSink sink) { output_sink = sink; }
+void set_board_config(const BoardConfig& c) { config = c; }
 
 void systick_start_free_running() {
     armv7m::SysTick& st = armv7m::systick();
@@ -37,6 +38,11 @@ void systick_start_free_running() {
 uint32_t ticks_elapsed() { return tick_count; }
 
 }  // namespace mht::qemu_m4
+
+namespace mht {
+BoardConfig board_config() { return qemu_m4::config; }
+void board_booted(const AppBootReport&) {}
+}  // namespace mht
 
 extern "C" void SysTick_Handler() {
     mht::qemu_m4::tick_count = mht::qemu_m4::tick_count + 1u;
@@ -53,6 +59,7 @@ void init() {
 }
 
 uint32_t now_us() {
+    if (qemu_m4::port.now_us != nullptr) return qemu_m4::port.now_us();
     // Tick count and counter read consistently: retry if a tick interrupt came in between.
     uint32_t ticks = 0, counter = 0;
     do {
@@ -70,26 +77,29 @@ uint32_t now_us() {
 void wait_for_tick() {
     const uint32_t start = qemu_m4::tick_count;
     while (qemu_m4::tick_count == start) armv7m::wfi();
+    if (qemu_m4::port.begin_tick != nullptr && !qemu_m4::source_exhausted && !qemu_m4::port.begin_tick())
+        qemu_m4::source_exhausted = true;
 }
 
 bool running() { return !qemu_m4::source_exhausted; }
 
-void read_inputs(StepInputs<Q16>& inputs) {
-    if (qemu_m4::input_source != nullptr && !qemu_m4::source_exhausted) {
-        if (qemu_m4::input_source(inputs)) return;
-        qemu_m4::source_exhausted = true;
-    }
-    inputs = StepInputs<Q16>{};
-    inputs.command_age_us = UINT32_MAX;
+bool can_receive(can::CanFrame& frame, uint32_t& rx_us) {
+    return qemu_m4::port.receive != nullptr && !qemu_m4::source_exhausted && qemu_m4::port.receive(frame, rx_us);
 }
 
-void write_outputs(const StepOutputs<Q16>& outputs) {
-    if (qemu_m4::output_sink != nullptr) qemu_m4::output_sink(outputs);
+bool can_send(const can::CanFrame& frame) {
+    if (qemu_m4::port.send == nullptr) return false;
+    qemu_m4::port.send(frame);
+    return true;
 }
+
+bool can_bus_off() { return false; }
+
+const storage::FlashDevice* flash() { return nullptr; }
 
 // QEMU models no watchdog.
 void watchdog_refresh() {}
 
-void indicate_mode(Mode mode) { (void)mode; }
+void indicate_mode(uint8_t mode) { (void)mode; }
 
 }  // namespace mht::hal

@@ -1,25 +1,32 @@
-// Extras of the QEMU board beyond hal.hpp: where inputs come from and outputs go.
+// Extras of the QEMU board beyond hal.hpp: where its CAN frames come from and go, and its clock.
 //
-// QEMU has no CAN bus. A program running the control loop on QEMU plugs in an input source
-// (e.g. a recording read over semihosting) and an output sink; without them read_inputs
-// reports every group absent and write_outputs drops the outputs, as on a silent bus.
-// running() turns false once the source is exhausted, which ends the loop.
+// QEMU's mps2-an386 has no CAN controller. A program running the App on QEMU plugs in a CAN
+// port (e.g. frames read from and written to host files over semihosting); without one the
+// bus is silent and frames sent are dropped. running() turns false once the port's
+// begin_tick() says there are no more ticks (the tick it said so still runs, as on a silent
+// bus), which ends the loop.
 #pragma once
 
 #include <cstdint>
 
-#include "firmware/core/step_io.hpp"
-#include "firmware/math/q16.hpp"
+#include "firmware/app/board.hpp"
+#include "firmware/can/can_frame.hpp"
 #include "toolchain/armv7m.hpp"
 
 namespace mht::qemu_m4 {
 
-// Returns false when it has no more ticks.
-using InputSource = bool (*)(StepInputs<Q16>& inputs);
-using OutputSink = void (*)(const StepOutputs<Q16>& outputs);
+struct CanPort {
+    bool (*begin_tick)() = nullptr;                                 // false: no more ticks
+    bool (*receive)(can::CanFrame& frame, uint32_t& rx_us) = nullptr;  // this tick's next frame
+    void (*send)(const can::CanFrame& frame) = nullptr;
+    // A replay's clock (the recorded now_us() of each tick), so ages are bit-exact with the
+    // host run; nullptr: SysTick time.
+    uint32_t (*now_us)() = nullptr;
+};
 
-void set_input_source(InputSource source);
-void set_output_sink(OutputSink sink);
+void set_can_port(const CanPort& port);
+// What App::boot() asks the board for (default: no key, no announcement).
+void set_board_config(const BoardConfig& config);
 
 // SysTick runs from the 25 MHz processor clock of the mps2 model. Under `-icount shift=0`
 // QEMU's virtual clock advances 1 ns per instruction, so one SysTick count is exactly 40

@@ -3,50 +3,48 @@
 #include <cmath>
 
 #include "firmware/core/time_units.hpp"
+#include "host_sim/can/command_key.hpp"
 
 namespace mht::hostcan {
 
-InProcessBus::InProcessBus(sim::SimSession& session, ControlStep<Q16>* step)
+InProcessBus::InProcessBus(sim::SimSession& session)
     : session_(session),
-      step_(step),
       plant_(static_cast<int>(std::lround(session.config().heartbeat_period_s / kControlPeriodS))),
       loss_(session.faults().frame_loss(), session.config().seed) {
-    if (step_ != nullptr) firmware_.use_posture_default(step_->params().posture_default);
-    firmware_.set_report_every_tick(true);  // as mht_fw_host in lockstep
-    // One boot, keyed before the first frame: the simulated operator signs its commands as
-    // mht_plant's does over vcan (the key never leaves this process: the development key).
-    firmware_.set_auth_key(kDevelopmentKey, kInProcessEpoch);
+    // The simulated operator signs its commands as mht_plant's does over vcan, for the boot
+    // the firmware is keyed for (the sim board's BoardConfig: the development key).
     plant_.set_command_key(kDevelopmentKey);
     plant_.set_auth_session(kInProcessEpoch, 0);
 }
 
-void InProcessBus::read_inputs(StepInputs<Q16>& in) {
+void InProcessBus::begin_tick() {
     ++tick_;
+    tick_open_ = true;
     session_.fill_inputs(plant_values_);
     plant_.begin_tick();
-    const uint32_t now = session_.now_us();
-    if (session_.bus_off() != bus_off_) {
-        bus_off_ = !bus_off_;
-        firmware_.set_bus_off(bus_off_, now);
-    }
+    bus_off_ = session_.bus_off();
     can::CanFrame frames[PlantNode::kMaxFramesPerTick];
     const int n = plant_.sensor_frames(plant_values_, tick_, session_.operator_alive(), frames);
     for (int i = 0; i < n; ++i)
         if (!bus_off_ && !loss_.drops(frames[i])) bus_.a.send(frames[i]);
-    can::CanFrame f;
-    while (bus_.b.receive(f, 0)) {
-        firmware_.receive(f, now);
-        ++frames_;
-    }
-    if (step_ != nullptr) firmware_.serve_params(*step_);
-    firmware_.fill_inputs(in, now);
 }
 
-void InProcessBus::write_outputs(const StepOutputs<Q16>& out) {
-    can::CanFrame frames[CanIo::kMaxTxFrames];
-    const int n = firmware_.make_frames(out, 0, frames, CanIo::kMaxTxFrames);
-    for (int i = 0; i < n; ++i)
-        if (!bus_off_) bus_.b.send(frames[i]);
+bool InProcessBus::receive(can::CanFrame& frame, uint32_t& rx_us) {
+    if (!bus_.b.receive(frame, 0)) return false;
+    rx_us = session_.now_us();
+    ++frames_;
+    return true;
+}
+
+bool InProcessBus::send(const can::CanFrame& frame) {
+    if (bus_off_) return false;
+    bus_.b.send(frame);
+    return true;
+}
+
+void InProcessBus::end_tick() {
+    if (!tick_open_) return;
+    tick_open_ = false;
     can::CanFrame f;
     const uint32_t now = session_.now_us();
     while (bus_.a.receive(f, 0)) {

@@ -62,7 +62,7 @@ mht_qemu_program(qemu_hal_timing qemu_hal_timing.cpp)
 add_test(NAME qemu_hal_timing
          COMMAND ${here}/run_qemu.sh --icount --timeout 60 $<TARGET_FILE:qemu_hal_timing>)
 
-# run_app() on the QEMU HAL with a silent bus: IDLE, zero voltages, one step per tick.
+# The App on the QEMU HAL with a silent bus: IDLE, zero voltages, one step per tick.
 mht_qemu_program(qemu_app_loop qemu_app_loop.cpp)
 add_test(NAME qemu_app_loop_idles_without_inputs
          COMMAND ${here}/run_qemu.sh --icount --timeout 60 $<TARGET_FILE:qemu_app_loop>)

@@ -30,7 +30,8 @@ foreach(name pil_math_host pil_step_host)
 endforeach()
 
 # The recorder: the in-process simulator's sources (everything in host_sim/{plant,scenario,
-# sim,faults} but its HAL, which recording_hal.cpp replaces) and the firmware's run_app().
+# sim,faults} but its HAL, which recording_hal.cpp replaces; the in-memory CAN bus and the
+# plant's CAN nodes) and the firmware's App.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 file(GLOB sim_sources CONFIGURE_DEPENDS
@@ -39,6 +40,9 @@ file(GLOB sim_sources CONFIGURE_DEPENDS
      ${MHT_SOURCE_DIR}/host_sim/sim/*.cpp
      ${MHT_SOURCE_DIR}/host_sim/faults/*.cpp)
 list(FILTER sim_sources EXCLUDE REGEX "/sim_hal\\.cpp$")
+foreach(f in_process_bus plant_node command_key command_signer)
+    list(APPEND sim_sources ${MHT_SOURCE_DIR}/host_sim/can/${f}.cpp)
+endforeach()
 add_executable(pil_record_host pil_record_host.cpp recording_hal.cpp ${sim_sources})
 target_link_libraries(pil_record_host PRIVATE mht_firmware Eigen3::Eigen
                       nlohmann_json::nlohmann_json)
