@@ -33,9 +33,8 @@
 // `manoeuvre_lateral`, the bearing's 0.5 deg being ~0.9 cm at 1 m) sends the
 // gains back to the start-up schedule's 5th frame (alpha 0.6, beta 0.2), from where they fade
 // to the steady ones again: quick on a manoeuvre, quiet on a steady leader. 0.015 m is ~2
-// sigma of that mean for the camera's range noise at 1 m: a false alarm costs a few noisier
-// frames, a late stop detection costs range and bearing (tuned on the quarter circle: 0.03
-// and 0.01 were worse, both ways). Not for a standing leader (its start shows as speed).
+// sigma of that mean for the camera's range noise at 1 m (firmware/TUNING.md). Not for a
+// standing leader (its start shows as speed).
 //
 // Outliers: an innovation longer than `gate` is not used. Its length, not each axis: a wrong
 // blob moves the point by at least its range error in some direction, and per axis a jump of
@@ -117,8 +116,7 @@ public:
         const T gate = abs_of(p.gate);
         if (!initialized_) {
             // Either of the last two frames will do: one wild frame between two good ones
-            // then delays the start by one frame, not two (quarter_circle seed 3 with
-            // outliers=0.05 had its second frame wild).
+            // then delays the start by one frame, not two (firmware/TUNING.md).
             const bool agrees = (candidates_ >= 1 && within(zx - cx_, zy - cy_, gate)) ||
                                 (candidates_ >= 2 && within(zx - px_, zy - py_, gate));
             px_ = cx_;

@@ -78,10 +78,8 @@ public:
 
 private:
     // A wheel is judged only while the other wheel on its side turns: the two share one track
-    // of ground, so a jammed wheel stands still beside a turning partner. When both stand
-    // still, the side is stalled, not jammed: reversing in a skid turn, the turning resistance
-    // holds both inner wheels near rate 0 for ~0.2 s while their voltage already pushes the new
-    // way (corner, seed 7, t = 9.4 s: FL and RL both at |rate| < 0.04 rad/s, -2 V). Legs: FL=0,
+    // of ground, so a jammed wheel stands still beside a turning partner; both still is a
+    // stalled side (reversing in a skid turn, firmware/TUNING.md), not a jam. Legs: FL=0,
     // FR=1, RL=2, RR=3, so the same-side partner of leg l is l ^ 2. Hips and knees have no
     // partner and are judged alone.
     static bool partner_moves(int j, const T (&rate)[kJointCount], const StuckLimits<T>& limits) {
