@@ -6,7 +6,7 @@
 
 namespace mht::pil {
 
-// Writes the headers; from then on every read_inputs/write_outputs appends one record.
+// Writes the headers; from then on every tick of the App appends one record to each.
 void start_recording(std::FILE* inputs, std::FILE* outputs);
 uint32_t ticks_recorded();
 
