@@ -93,7 +93,7 @@ bool can_send(const can::CanFrame& frame) {
     return true;
 }
 
-bool can_bus_off() { return false; }
+bool can_bus_off() { return qemu_m4::port.bus_off != nullptr && qemu_m4::port.bus_off(); }
 
 const storage::FlashDevice* flash() { return nullptr; }
 

@@ -19,6 +19,7 @@ struct CanPort {
     bool (*begin_tick)() = nullptr;                                 // false: no more ticks
     bool (*receive)(can::CanFrame& frame, uint32_t& rx_us) = nullptr;  // this tick's next frame
     void (*send)(const can::CanFrame& frame) = nullptr;
+    bool (*bus_off)() = nullptr;  // nullptr: never bus-off
     // A replay's clock (the recorded now_us() of each tick), so ages are bit-exact with the
     // host run; nullptr: SysTick time.
     uint32_t (*now_us)() = nullptr;

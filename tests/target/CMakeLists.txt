@@ -1,7 +1,8 @@
 # Tests of the cross builds. Included from the top-level CMakeLists.txt when MHT_TARGET is set.
 #   k64f:    the firmware image's flash configuration field, vector table, and link check
 #   qemu_m4: programs run on QEMU mps2-an386 (PIL): semihosting exit status, HAL timing,
-#            bit-exact math core against the host build, the control-step replay
+#            bit-exact math core against the host build, the control-step replay, the App's
+#            CAN path replay
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
 
 if(MHT_TARGET STREQUAL "k64f")
@@ -82,9 +83,18 @@ add_test(NAME pil_step_bit_exact
                  ${PROJECT_SOURCE_DIR}/host_sim/scenarios/quarter_circle.json
                  ${CMAKE_BINARY_DIR}/pil/quarter_circle 5000)
 
+# The App itself on the Cortex-M4, CAN path included: the frames a closed-loop host run's App
+# received are replayed into the QEMU build through the board's CAN port; every frame it sends
+# must equal the host's (>= 5000 ticks).
+mht_qemu_program(pil_app pil_app_qemu.cpp)
+add_test(NAME pil_app_can_bit_exact
+         COMMAND ${here}/compare_can_replay.sh ${host_ref_dir}/bin/pil_record_host
+                 $<TARGET_FILE:pil_app> ${PROJECT_SOURCE_DIR}/host_sim/scenarios/quarter_circle.json
+                 ${CMAKE_BINARY_DIR}/pil/quarter_circle_can 5000)
+
 set_tests_properties(qemu_semihosting_exit_status qemu_hal_timing
                      qemu_app_loop_idles_without_inputs pil_math_bit_exact
-                     pil_step_bit_exact PROPERTIES LABELS "target;pil")
+                     pil_step_bit_exact pil_app_can_bit_exact PROPERTIES LABELS "target;pil")
 
 # The benchmark program of tools/pil-bench. Its figures are reported, not judged; the test
 # only keeps the program producing all of them.

@@ -5,6 +5,7 @@
 // SysTick).
 #include "firmware/app/app.hpp"
 #include "firmware/can/can_receiver.hpp"
+#include "firmware/can/message_table.hpp"
 #include "hal/hal.hpp"
 #include "hal/qemu_m4/hal_qemu.hpp"
 #include "hal/qemu_m4/semihosting.hpp"
