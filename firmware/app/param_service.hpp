@@ -50,8 +50,8 @@ public:
 private:
     enum class Kind : uint8_t { Read, Write, Save, Query };
     struct Request {
-        Kind kind;
-        uint8_t id;
+        Kind kind = Kind::Read;
+        uint8_t id = 0;
         Q16 value;
     };
     struct Readback {
