@@ -48,28 +48,19 @@ target_link_libraries(mht_sim_hal PRIVATE mht_sim_core mht_host_warnings)
 add_executable(mht_sim app/mht_sim_main.cpp $<TARGET_OBJECTS:mht_sim_hal>)
 target_link_libraries(mht_sim PRIVATE mht_sim_core mht_firmware CLI11::CLI11 mht_host_warnings)
 
-# The globbed tests/unit/{plant,scenario}_*_test.cpp and tests/bench/sim_bench.cpp need the
-# simulator library; tests/CMakeLists.txt links only the firmware, so link it here once the
-# whole tree has been read (the test targets are created after this directory).
+# tests/bench/sim_bench.cpp needs the simulator library; tests/bench links only the firmware,
+# so link it here once the whole tree has been read (the bench targets are created later).
+# The tests of host_sim/<folder>/ link it themselves (tests/host_sim/<folder>/CMakeLists.txt).
 function(mht_link_sim_tests)
-    file(GLOB sim_tests ${PROJECT_SOURCE_DIR}/tests/unit/plant_*_test.cpp
-                        ${PROJECT_SOURCE_DIR}/tests/unit/scenario_*_test.cpp
-                        ${PROJECT_SOURCE_DIR}/tests/bench/sim_bench.cpp)
-    foreach(src ${sim_tests})
-        get_filename_component(name ${src} NAME_WE)
-        if(TARGET ${name})
-            target_link_libraries(${name} PRIVATE mht_sim_core)
-        endif()
-    endforeach()
     if(TARGET sim_bench)
+        target_link_libraries(sim_bench PRIVATE mht_sim_core)
         add_dependencies(sim_bench mht_sim)
         target_compile_definitions(sim_bench PRIVATE MHT_SIM_PATH="$<TARGET_FILE:mht_sim>")
     endif()
 endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL mht_link_sim_tests)
 
-# Closed-loop scenario tests (they run mht_sim and read metrics.json).
-add_subdirectory(${PROJECT_SOURCE_DIR}/tests/scenario ${CMAKE_BINARY_DIR}/tests/scenario)
+# Closed-loop scenario tests (they run mht_sim and read metrics.json): tests/host_sim/app/.
 add_subdirectory(vision)
 
 # The MuJoCo plant (--plant mujoco), its tests and benchmark: host_sim/mujoco/CMakeLists.txt.

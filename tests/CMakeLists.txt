@@ -2,26 +2,31 @@ find_package(GTest REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(GoogleTest)
 
-# One executable per test file: `ctest -R <file stem>` runs one file's tests.
-#   tests/unit/*_test.cpp       unit tests of firmware pieces
-#   tests/reference/*_test.cpp  fixed-point vs an independent Eigen/double implementation
-function(mht_add_test_dir dir label)
-    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+# One executable per test file: `ctest -R <file stem>` runs one file's tests. The folders
+# mirror the sources (tests/firmware/<folder>/ tests firmware/<folder>/, tests/hal/k64f/,
+# tests/host_sim/<folder>/) and each registers its own:
+#   mht_add_tests(LABEL label [LINK library...])   every *_test.cpp of the folder
+function(mht_add_tests)
+    cmake_parse_arguments(T "" "LABEL" "LINK" ${ARGN})
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
     foreach(src ${sources})
         get_filename_component(name ${src} NAME_WE)
         add_executable(${name} ${src})
         target_link_libraries(${name} PRIVATE mht_firmware GTest::gtest_main Eigen3::Eigen
-                                              mht_test_support)
+                                              mht_test_support ${T_LINK})
         gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60
-                             PROPERTIES LABELS ${label})
+                             PROPERTIES LABELS ${T_LABEL})
     endforeach()
 endfunction()
 
 add_library(mht_test_support INTERFACE)
 target_include_directories(mht_test_support INTERFACE ${PROJECT_SOURCE_DIR})
 
-mht_add_test_dir(unit unit)
-mht_add_test_dir(reference reference)
+foreach(dir firmware/math firmware/robot firmware/control firmware/estimation firmware/can
+            firmware/security firmware/storage firmware/app firmware/reference hal/k64f
+            host_sim/plant host_sim/faults host_sim/scenario host_sim/app)
+    add_subdirectory(${dir})
+endforeach()
 
 # Nothing in the firmware library allocates, throws or reaches for the C++ runtime.
 add_test(NAME firmware_links_no_allocation

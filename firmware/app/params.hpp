@@ -49,7 +49,7 @@ struct PostureSetpointLimits {
 // This needs a lost frame to cost only itself: the E2E alive-counter check accepts a counter
 // jump on measurement frames (e2e.hpp). Under the strict +1 rule the frame after each loss was
 // refused too, and the same 60 s run would see ~4 stale events at 0.12 s, ~0.04 even at 0.19 s.
-// Tested: tests/unit/control_step_fault_detection_test.cpp (10 runs of 60 s at p = 0.2).
+// Tested: tests/firmware/app/control_step_fault_detection_test.cpp (10 runs of 60 s at p = 0.2).
 template <class T>
 struct TimeoutParams {
     T joints = num<T>(0.125);  // s: joint feedback older than this is stale -> FAULT

@@ -1,5 +1,5 @@
 // The FTFE device on the board: the command sequence of ftfe_sequence.hpp (tested on the host
-// against tests/unit/ftfe_fake.hpp) bound to the real registers of k64f_registers.hpp.
+// against tests/hal/k64f/ftfe_fake.hpp) bound to the real registers of k64f_registers.hpp.
 //
 // Interrupts: the HAL polls everything and enables no interrupt, so nothing can read block 1
 // (the window) while a command runs there; only this file reads the window, and only between

@@ -1,5 +1,5 @@
 // The FTFE command sequence (K64 RM ch. 29.4.10), apart from the registers it drives, so the
-// host can run it against a model of the controller (tests/unit/ftfe_fake.hpp) and the board
+// host can run it against a model of the controller (tests/hal/k64f/ftfe_fake.hpp) and the board
 // against the real one (ftfe_flash.cpp binds it to k64f_registers.hpp). Header-only: on the
 // target everything inlines into the three FlashDevice functions as before.
 //

@@ -9,7 +9,7 @@ target_link_libraries(mht_flash_emulator PUBLIC mht_firmware PRIVATE mht_host_wa
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET GLOBAL libsodium)
 
-# tests/unit/*_test.cpp are globbed by tests/CMakeLists.txt and link only the firmware; the
+# tests/firmware/<folder>/*_test.cpp are registered by their folders and link only the firmware; the
 # targets exist once the whole tree has been read, so link the extras then.
 function(mht_link_storage_security_tests)
     foreach(name param_store_test param_store_power_cut_test command_auth_test boot_epoch_test

@@ -29,7 +29,7 @@ foreach(src ${mujoco_tests})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE mht_mujoco GTest::gtest_main mht_host_warnings)
-    # The closed-loop tests run the real mht_sim (tests/scenario/scenario_support.hpp).
+    # The closed-loop tests run the real mht_sim (tests/host_sim/app/scenario_support.hpp).
     target_compile_definitions(${name} PRIVATE MHT_SCENARIO_OUT="${CMAKE_CURRENT_BINARY_DIR}/out"
                                                MHT_SIM_PATH="$<TARGET_FILE:mht_sim>")
     add_dependencies(${name} mht_sim)

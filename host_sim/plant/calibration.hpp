@@ -7,7 +7,7 @@
 // The ground, turning-resistance and drive-stiffness constants are chosen; the wheel drive's
 // no-load rate and its torque limit are then solved from the two targets by
 // derive_drive_limits() from the model's steady-state equations, so the targets are met by
-// construction and tests/unit/plant_calibration_test.cpp checks them by simulation.
+// construction and tests/host_sim/plant/plant_calibration_test.cpp checks them by simulation.
 #pragma once
 
 #include <cmath>

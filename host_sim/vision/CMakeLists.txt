@@ -87,7 +87,7 @@ find_package(benchmark REQUIRED)
 add_executable(mht_tracker_bench tracker_bench.cpp)
 target_link_libraries(mht_tracker_bench PRIVATE mht_vision benchmark::benchmark mht_vision_warnings)
 
-# Tests live in tests/vision (one gtest executable per *_test.cpp, like tests/unit).
+# Tests live in tests/vision (one gtest executable per *_test.cpp, like tests/firmware/<folder>).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_library(mht_vision_test_support STATIC ${MHT_ROOT}/tests/vision/vision_test_support.cpp)
@@ -95,7 +95,7 @@ target_link_libraries(mht_vision_test_support PUBLIC mht_vision PRIVATE mht_visi
 file(GLOB MHT_VISION_TESTS CONFIGURE_DEPENDS ${MHT_ROOT}/tests/vision/*_test.cpp)
 foreach(src ${MHT_VISION_TESTS})
     get_filename_component(stem ${src} NAME_WE)
-    # vision_<stem>: no clash with the globbed tests/unit targets.
+    # vision_<stem>: no clash with the tests/firmware and tests/host_sim targets.
     if(stem MATCHES "^vision_")
         set(name ${stem})
     else()

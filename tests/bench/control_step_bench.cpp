@@ -9,7 +9,7 @@
 
 #include "firmware/app/control_step.hpp"
 #include "firmware/math/q16.hpp"
-#include "tests/unit/control_step_rig.hpp"
+#include "tests/firmware/app/control_step_rig.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "tests/scenario/scenario_support.hpp"
+#include "tests/host_sim/app/scenario_support.hpp"
 
 namespace {
 

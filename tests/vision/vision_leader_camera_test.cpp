@@ -1,6 +1,6 @@
 // The vision sensor in a closed loop on the paper's quarter circle, with a plain follower law
 // (v = k_r (r - r_d), omega = k_g gamma) on a unicycle standing in for the firmware and plant
-// (the firmware's loop is tests/scenario/vision_closed_loop_test.cpp): camera -> tracker -> pan-tilt -> measurement (50 ms
+// (the firmware's loop is tests/host_sim/app/vision_closed_loop_test.cpp): camera -> tracker -> pan-tilt -> measurement (50 ms
 // late) -> follower. It settles like the paper's run: back within 5 cm and 2 deg of the
 // setpoint after the leader stops. Camera 320x240 here to keep the test quick.
 #include <cstdio>

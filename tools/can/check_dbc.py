@@ -3,7 +3,7 @@
 python3-canmatrix) and checks it says what the catalogue says: every frame's ID, name, DLC,
 sender, cycle time and E2E attribute, every signal's bits, byte order, sign, factor, offset,
 range, unit, receivers and value table. Then decodes hand-made frames (the same bytes as the
-C++ golden tests in tests/unit/can_codec_test.cpp) to the expected physical values, so the DBC
+C++ golden tests in tests/firmware/can/can_codec_test.cpp) to the expected physical values, so the DBC
 and the firmware agree on the layout. Exit 0 if all holds, 1 with the differences otherwise.
 """
 import os

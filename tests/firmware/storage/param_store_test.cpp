@@ -1,0 +1,257 @@
+// The two-bank parameter store, its record format and CRC, and the flash emulator's contract.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "firmware/app/param_fields.hpp"
+#include "firmware/app/param_validation.hpp"
+#include "firmware/storage/crc32.hpp"
+#include "firmware/storage/param_codec.hpp"
+#include "firmware/storage/param_store.hpp"
+#include "firmware/storage/record.hpp"
+#include "host_sim/flash_emulator/flash_emulator.hpp"
+
+namespace mht::storage {
+#include "tests/firmware/app/param_variants.hpp"
+
+namespace {
+
+using sim::FlashEmulator;
+
+std::string temp_flash(const char* name) {
+    std::string p = testing::TempDir() + "mht_" + name + "_" + std::to_string(::getpid()) + ".bin";
+    std::remove(p.c_str());
+    return p;
+}
+
+constexpr ParamStoreLayout kLayout{{0, 1}};
+
+bool same_params(const Params<Q16>& a, const Params<Q16>& b) {
+    for (int i = 0; i < kParamFieldCount<Q16>; ++i) {
+        if (kParamFields<Q16>[i].get(a) != kParamFields<Q16>[i].get(b)) return false;
+    }
+    return true;
+}
+
+Params<Q16> variant(int k) { return mht::test::param_variant(k); }
+
+uint32_t crc32_bitwise(const std::vector<uint8_t>& d) {
+    uint32_t c = 0xFFFFFFFFu;
+    for (uint8_t b : d) {
+        c ^= b;
+        for (int i = 0; i < 8; ++i) c = (c & 1u) ? (c >> 1) ^ 0xEDB88320u : c >> 1;
+    }
+    return ~c;
+}
+
+TEST(Crc32, CheckValueAndAgreesWithBitwiseDefinition) {
+    const uint8_t check[] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
+    EXPECT_EQ(crc32(check, 9), 0xCBF43926u);
+    std::mt19937 rng(7);
+    for (int n = 0; n < 300; ++n) {
+        std::vector<uint8_t> d(static_cast<size_t>(n));
+        for (auto& b : d) b = static_cast<uint8_t>(rng());
+        ASSERT_EQ(crc32(d.data(), static_cast<uint32_t>(d.size())), crc32_bitwise(d)) << n;
+    }
+}
+
+TEST(SequenceNumbers, NewerIsWrapSafe) {
+    EXPECT_TRUE(sequence_newer(2, 1));
+    EXPECT_FALSE(sequence_newer(1, 2));
+    EXPECT_FALSE(sequence_newer(5, 5));
+    EXPECT_TRUE(sequence_newer(0, 0xFFFFFFFFu));
+    EXPECT_TRUE(sequence_newer(3, 0xFFFFFFF0u));
+    EXPECT_FALSE(sequence_newer(0xFFFFFFFFu, 0));
+}
+
+TEST(ParamCodec, RoundTripsEveryField) {
+    const Params<Q16> p = variant(3);
+    uint8_t bytes[kParamPayloadBytes];
+    encode_params(p, bytes);
+    Params<Q16> back = default_params<Q16>();
+    ASSERT_TRUE(decode_params(bytes, kParamPayloadBytes, back).ok());
+    EXPECT_TRUE(same_params(p, back));
+    EXPECT_FALSE(same_params(default_params<Q16>(), back));
+}
+
+TEST(ParamCodec, OutOfRangeFieldIsRejectedAndNamed) {
+    uint8_t bytes[kParamPayloadBytes];
+    encode_params(default_params<Q16>(), bytes);
+    const int kp = find_param_field<Q16>("lf.kp_x");
+    const auto raw = static_cast<uint32_t>(Q16::from_double(150.0).raw());  // max is 100
+    for (uint32_t i = 0; i < 4; ++i) bytes[static_cast<uint32_t>(kp) * 4 + i] = static_cast<uint8_t>(raw >> (8 * i));
+    Params<Q16> out = variant(1);
+    const ParamStatus s = decode_params(bytes, kParamPayloadBytes, out);
+    EXPECT_EQ(s.error, ParamError::OutOfRange);
+    EXPECT_EQ(s.field, kp);
+    EXPECT_TRUE(same_params(out, variant(1)));  // untouched
+}
+
+TEST(ParamCodec, OlderShorterRecordKeepsDefaultsForMissingFields) {
+    Params<Q16> p = default_params<Q16>();
+    ASSERT_TRUE(set_param(p, "geom.wheel_radius", Q16::from_double(0.09)).ok());
+    uint8_t bytes[kParamPayloadBytes];
+    encode_params(p, bytes);
+    Params<Q16> out = default_params<Q16>();
+    ASSERT_TRUE(decode_params(bytes, 8, out).ok());  // only the first two fields
+    EXPECT_EQ(out.geometry.wheel_radius, Q16::from_double(0.09));
+    EXPECT_EQ(decode_params(bytes, 6, out).error, ParamError::OutOfRange);  // not whole fields
+}
+
+TEST(FlashEmulator, PhraseProgramsOnceAndOnlyClearsBitsAndPersists) {
+    const std::string path = temp_flash("emu");
+    {
+        FlashEmulator emu(path, 2);
+        const FlashDevice f = emu.device();
+        const uint8_t a[8] = {0x0F, 0xF0, 0x00, 0xFF, 1, 2, 3, 4};
+        EXPECT_EQ(flash_program(f, 8, a), FlashResult::Ok);
+        EXPECT_EQ(flash_program(f, 8, a), FlashResult::NotErased);
+        EXPECT_EQ(flash_program(f, 12, a), FlashResult::Misaligned);
+        EXPECT_EQ(flash_program(f, 2 * kSectorBytes, a), FlashResult::OutOfRange);
+        EXPECT_EQ(flash_erase(f, 2), FlashResult::OutOfRange);
+        uint8_t back[8];
+        ASSERT_EQ(flash_read(f, 8, back, 8), FlashResult::Ok);
+        for (int i = 0; i < 8; ++i) EXPECT_EQ(back[i], a[i]);
+    }
+    FlashEmulator again(path, 2);  // reopening the file is a reboot
+    uint8_t back[8];
+    ASSERT_EQ(again.read(8, back, 8), FlashResult::Ok);
+    EXPECT_EQ(back[0], 0x0F);
+    EXPECT_EQ(back[7], 4);
+    ASSERT_EQ(again.erase_sector(0), FlashResult::Ok);
+    ASSERT_EQ(again.read(8, back, 8), FlashResult::Ok);
+    EXPECT_EQ(back[0], 0xFF);
+    std::remove(path.c_str());
+}
+
+TEST(ParamStore, BlankFlashGivesDefaultsAndTheFault) {
+    const std::string path = temp_flash("blank");
+    FlashEmulator emu(path, 2);
+    Params<Q16> out = variant(5);
+    const ParamLoadReport r = load_params(emu.device(), kLayout, out);
+    EXPECT_EQ(r.outcome, ParamLoadOutcome::Defaults);
+    EXPECT_TRUE(r.blank);
+    EXPECT_EQ(r.fault, fault_code(FaultFamily::ParameterStore));
+    EXPECT_TRUE(same_params(out, default_params<Q16>()));
+    std::remove(path.c_str());
+}
+
+TEST(ParamStore, SavesAlternateBanksAndLoadTakesTheNewest) {
+    const std::string path = temp_flash("alternate");
+    FlashEmulator emu(path, 2);
+    for (int k = 0; k < 6; ++k) {
+        const ParamSaveReport s = save_params(emu.device(), kLayout, variant(k));
+        ASSERT_TRUE(s.ok());
+        EXPECT_EQ(s.bank, k % 2);
+        EXPECT_EQ(s.sequence, static_cast<uint32_t>(k + 1));
+        Params<Q16> out = default_params<Q16>();
+        const ParamLoadReport r = load_params(emu.device(), kLayout, out);
+        EXPECT_EQ(r.outcome, ParamLoadOutcome::Newest);
+        EXPECT_EQ(r.bank, k % 2);
+        EXPECT_EQ(r.fault, fault_code(FaultFamily::None));
+        EXPECT_TRUE(same_params(out, variant(k))) << k;
+    }
+    // One erase and the record's phrases per save: the store does no hidden extra writes.
+    EXPECT_EQ(emu.operations(), 6 * record_operation_count(kParamPayloadBytes));
+    std::remove(path.c_str());
+}
+
+TEST(ParamStore, InvalidSetIsRefusedWithoutTouchingFlash) {
+    const std::string path = temp_flash("refuse");
+    FlashEmulator emu(path, 2);
+    Params<Q16> bad = default_params<Q16>();
+    bad.lf.kp_x = Q16::from_double(500.0);
+    const ParamSaveReport s = save_params(emu.device(), kLayout, bad);
+    EXPECT_FALSE(s.ok());
+    EXPECT_EQ(s.params.error, ParamError::OutOfRange);
+    EXPECT_EQ(emu.operations(), 0u);
+    std::remove(path.c_str());
+}
+
+// Writes a committed record with an arbitrary payload and sequence straight into a bank.
+void write_raw(FlashEmulator& emu, uint32_t sector, uint32_t sequence, const uint8_t* payload) {
+    RecordHeader h;
+    h.magic = kParamMagic;
+    h.sequence = sequence;
+    h.version = kParamFormatVersion;
+    h.length = static_cast<uint16_t>(kParamPayloadBytes);
+    ASSERT_EQ(write_record(emu.device(), sector, h, payload), FlashResult::Ok);
+}
+
+TEST(ParamStore, NewestRecordWithOutOfRangeValueFallsBackToTheOtherBank) {
+    const std::string path = temp_flash("fallback");
+    FlashEmulator emu(path, 2);
+    uint8_t good[kParamPayloadBytes];
+    encode_params(variant(2), good);
+    write_raw(emu, 0, 41, good);
+    uint8_t bad[kParamPayloadBytes];
+    encode_params(variant(3), bad);
+    bad[find_param_field<Q16>("imu.gravity") * 4 + 3] = 0x7F;  // ~32000 m/s^2, CRC still right
+    write_raw(emu, 1, 42, bad);
+    Params<Q16> out = default_params<Q16>();
+    const ParamLoadReport r = load_params(emu.device(), kLayout, out);
+    EXPECT_EQ(r.outcome, ParamLoadOutcome::Older);
+    EXPECT_EQ(r.bank, 0);
+    EXPECT_EQ(r.banks[1].record, RecordStatus::Valid);
+    EXPECT_EQ(r.banks[1].params.field, find_param_field<Q16>("imu.gravity"));
+    EXPECT_TRUE(same_params(out, variant(2)));
+    // The next save goes over the rejected record, numbered past it.
+    const ParamSaveReport s = save_params(emu.device(), kLayout, variant(4));
+    ASSERT_TRUE(s.ok());
+    EXPECT_EQ(s.bank, 1);
+    EXPECT_EQ(s.sequence, 43u);
+    std::remove(path.c_str());
+}
+
+TEST(ParamStore, BothBanksBadGivesDefaultsAndTheFault) {
+    const std::string path = temp_flash("bothbad");
+    FlashEmulator emu(path, 2);
+    ASSERT_TRUE(save_params(emu.device(), kLayout, variant(1)).ok());
+    ASSERT_TRUE(save_params(emu.device(), kLayout, variant(2)).ok());
+    std::vector<uint8_t> img = emu.image();
+    img[kRecordHeaderBytes + 5] ^= 0x10;                 // bank 0: one payload bit
+    img[kSectorBytes + kRecordHeaderBytes + 100] ^= 0x01;  // bank 1: another
+    emu.load_image(img);
+    Params<Q16> out = variant(7);
+    const ParamLoadReport r = load_params(emu.device(), kLayout, out);
+    EXPECT_EQ(r.outcome, ParamLoadOutcome::Defaults);
+    EXPECT_FALSE(r.blank);
+    EXPECT_EQ(r.banks[0].record, RecordStatus::BadCrc);
+    EXPECT_EQ(r.banks[1].record, RecordStatus::BadCrc);
+    EXPECT_EQ(fault_family(r.fault), FaultFamily::ParameterStore);
+    EXPECT_TRUE(same_params(out, default_params<Q16>()));
+    std::remove(path.c_str());
+}
+
+TEST(ParamStore, SequenceWrapsFromMaxToZero) {
+    const std::string path = temp_flash("wrap");
+    FlashEmulator emu(path, 2);
+    uint8_t older[kParamPayloadBytes];
+    encode_params(variant(1), older);
+    write_raw(emu, 0, 0xFFFFFFFEu, older);
+    uint8_t newer[kParamPayloadBytes];
+    encode_params(variant(2), newer);
+    write_raw(emu, 1, 0xFFFFFFFFu, newer);
+    ParamSaveReport s = save_params(emu.device(), kLayout, variant(3));
+    ASSERT_TRUE(s.ok());
+    EXPECT_EQ(s.bank, 0);
+    EXPECT_EQ(s.sequence, 0u);
+    Params<Q16> out = default_params<Q16>();
+    ParamLoadReport r = load_params(emu.device(), kLayout, out);
+    EXPECT_EQ(r.bank, 0);
+    EXPECT_TRUE(same_params(out, variant(3)));
+    s = save_params(emu.device(), kLayout, variant(4));
+    EXPECT_EQ(s.bank, 1);
+    EXPECT_EQ(s.sequence, 1u);
+    r = load_params(emu.device(), kLayout, out);
+    EXPECT_EQ(r.bank, 1);
+    EXPECT_TRUE(same_params(out, variant(4)));
+    std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace mht::storage

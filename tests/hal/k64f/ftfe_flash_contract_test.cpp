@@ -1,0 +1,202 @@
+// The FlashDevice contract the storage users rely on, on the K64F FTFE driver's command
+// sequence (hal/k64f/ftfe_sequence.hpp) against the model of the controller (ftfe_fake.hpp):
+// the parameter store, the key record and the boot epoch saved and loaded across a reboot, a
+// power cut at every command of a parameter save and of key provisioning.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include "firmware/app/param_validation.hpp"
+#include "firmware/security/boot_epoch.hpp"
+#include "firmware/security/key_provisioning.hpp"
+#include "firmware/security/key_record.hpp"
+#include "firmware/storage/param_codec.hpp"
+#include "firmware/storage/param_store.hpp"
+#include "firmware/storage/record.hpp"
+#include "hal/k64f/ftfe_flash.hpp"
+#include "hal/k64f/ftfe_sequence.hpp"
+#include "tests/hal/k64f/ftfe_fake.hpp"
+#include "tests/firmware/app/param_variants.hpp"
+
+namespace mht::k64f {
+namespace {
+
+using storage::FlashResult;
+using storage::kPhraseBytes;
+using storage::kSectorBytes;
+using test::FakeFtfe;
+
+constexpr storage::ParamStoreLayout kParamLayout{{kParamSectors[0], kParamSectors[1]}};
+
+Params<Q16> variant(int k) { return mht::test::param_variant(k); }
+
+// Equal sets encode to equal records (param_codec.hpp: every field, in table order).
+bool same_params(const Params<Q16>& a, const Params<Q16>& b) {
+    uint8_t ea[storage::kParamPayloadBytes];
+    uint8_t eb[storage::kParamPayloadBytes];
+    storage::encode_params(a, ea);
+    storage::encode_params(b, eb);
+    return std::memcmp(ea, eb, sizeof ea) == 0;
+}
+
+TEST(FtfeContract, ParamStoreSavesAndLoadsAcrossAReboot) {
+    std::vector<uint8_t> image;
+    {
+        FakeFtfe f;
+        Params<Q16> out = default_params<Q16>();
+        EXPECT_EQ(storage::load_params(f.device(), kParamLayout, out).outcome,
+                  storage::ParamLoadOutcome::Defaults);
+        for (int k = 0; k < 3; ++k) {
+            const storage::ParamSaveReport s =
+                storage::save_params(f.device(), kParamLayout, variant(k));
+            ASSERT_TRUE(s.ok()) << k;
+            EXPECT_EQ(s.bank, k % 2);
+        }
+        EXPECT_EQ(f.launches().size(),
+                  3 * storage::record_operation_count(storage::kParamPayloadBytes));
+        for (const test::FtfeLaunch& l : f.launches()) {
+            const uint32_t sector = (l.address - kStorageBase) / kSectorBytes;
+            ASSERT_TRUE(sector == kParamSectors[0] || sector == kParamSectors[1]) << l.address;
+        }
+        image = f.image();
+    }
+    FakeFtfe rebooted(image);
+    Params<Q16> out = default_params<Q16>();
+    const storage::ParamLoadReport r = storage::load_params(rebooted.device(), kParamLayout, out);
+    EXPECT_EQ(r.outcome, storage::ParamLoadOutcome::Newest);
+    EXPECT_EQ(r.bank, 0);
+    EXPECT_TRUE(same_params(out, variant(2)));
+    EXPECT_FALSE(same_params(out, variant(1)));
+}
+
+TEST(FtfeContract, KeyRecordAndBootEpochSaveAndLoad) {
+    security::SipHashKey key{};
+    for (uint8_t i = 0; i < security::kSipHashKeyBytes; ++i)
+        key.bytes[i] = static_cast<uint8_t>(0xA0 + i);
+    std::vector<uint8_t> image;
+    {
+        FakeFtfe f;
+        security::SipHashKey loaded{};
+        EXPECT_EQ(security::load_key(f.device(), kKeySector, loaded), security::KeyStatus::Absent);
+        ASSERT_EQ(security::provision_key(f.device(), kKeySector, key, {}),
+                  security::ProvisionResult::Written);
+        EXPECT_EQ(security::provision_key(f.device(), kKeySector, key, {}),
+                  security::ProvisionResult::RefusedKeyPresent);
+        const security::BootEpochResult e = security::advance_boot_epoch(f.device(), kEpochSectors);
+        ASSERT_TRUE(e.ok());
+        EXPECT_EQ(e.epoch, 1u);
+        image = f.image();
+    }
+    for (uint32_t boot = 2; boot <= 3; ++boot) {
+        FakeFtfe f(image);
+        security::SipHashKey loaded{};
+        ASSERT_EQ(security::load_key(f.device(), kKeySector, loaded), security::KeyStatus::Present);
+        EXPECT_EQ(std::memcmp(loaded.bytes, key.bytes, sizeof key.bytes), 0);
+        const security::BootEpochResult e = security::advance_boot_epoch(f.device(), kEpochSectors);
+        ASSERT_TRUE(e.ok());
+        EXPECT_EQ(e.epoch, boot);
+        image = f.image();
+    }
+    // The key record is where ftfe_flash.hpp says: device sector 0 = 0xFB000.
+    EXPECT_NE(image[0], 0xFF);
+}
+
+TEST(FtfeContract, PowerCutAtEveryCommandOfASaveLoadsTheOldOrTheNewSet) {
+    std::vector<uint8_t> before;
+    {
+        FakeFtfe f;
+        ASSERT_TRUE(storage::save_params(f.device(), kParamLayout, variant(1)).ok());
+        ASSERT_TRUE(storage::save_params(f.device(), kParamLayout, variant(2)).ok());
+        before = f.image();
+    }
+    const Params<Q16> old_set = variant(2);
+    const Params<Q16> new_set = variant(3);
+    const uint32_t ops = storage::record_operation_count(storage::kParamPayloadBytes);
+    int cuts = 0;
+    int loaded_old = 0;
+    int loaded_new = 0;
+    for (uint32_t op = 0; op < ops; ++op) {
+        const uint32_t steps = op == 0 ? 2 : kPhraseBytes + 1;  // erase: none / all; 0..8 bytes
+        for (uint32_t p = 0; p < steps; ++p) {
+            std::vector<uint8_t> after_cut;
+            {
+                FakeFtfe f(before);
+                f.cut_command = op;
+                f.cut_progress = p;
+                EXPECT_FALSE(storage::save_params(f.device(), kParamLayout, new_set).ok());
+                ASSERT_TRUE(f.power_lost());
+                ASSERT_EQ(f.launches().size(), op + 1) << "the save stops at the cut";
+                after_cut = f.image();
+            }
+            FakeFtfe rebooted(after_cut);
+            Params<Q16> out = variant(-1);
+            const storage::ParamLoadReport r =
+                storage::load_params(rebooted.device(), kParamLayout, out);
+            ASSERT_EQ(r.outcome, storage::ParamLoadOutcome::Newest) << op << " " << p;
+            const bool is_old = same_params(out, old_set);
+            const bool is_new = same_params(out, new_set);
+            EXPECT_TRUE(is_old || is_new) << "op " << op << " progress " << p;
+            // Until the commit phrase is whole, the old set is in force; once it is, the new.
+            if (op + 1 < ops || p < kPhraseBytes) {
+                EXPECT_TRUE(is_old) << op << " " << p;
+            }
+            if (op + 1 == ops && p == kPhraseBytes) {
+                EXPECT_TRUE(is_new);
+            }
+            loaded_old += is_old ? 1 : 0;
+            loaded_new += is_new ? 1 : 0;
+            ++cuts;
+            // And the retry after the reboot succeeds.
+            ASSERT_TRUE(storage::save_params(rebooted.device(), kParamLayout, new_set).ok());
+            ASSERT_EQ(storage::load_params(rebooted.device(), kParamLayout, out).outcome,
+                      storage::ParamLoadOutcome::Newest);
+            EXPECT_TRUE(same_params(out, new_set));
+        }
+    }
+    std::printf("FTFE power cuts: %d, old set %d, new set %d\n", cuts, loaded_old, loaded_new);
+    EXPECT_EQ(cuts, static_cast<int>(2 + (ops - 1) * (kPhraseBytes + 1)));
+    EXPECT_EQ(loaded_new, 1);
+    EXPECT_EQ(loaded_old, cuts - 1);
+}
+
+TEST(FtfeContract, PowerCutWhileProvisioningLeavesNoKeyOrTheWholeKey) {
+    security::SipHashKey key{};
+    for (uint8_t i = 0; i < security::kSipHashKeyBytes; ++i)
+        key.bytes[i] = static_cast<uint8_t>(3 * i + 1);
+    const uint32_t ops = storage::record_operation_count(security::kKeyPayloadBytes);
+    int present = 0;
+    for (uint32_t op = 0; op < ops; ++op) {
+        for (uint32_t p = 0; p <= kPhraseBytes; ++p) {
+            std::vector<uint8_t> after_cut;
+            {
+                FakeFtfe f;
+                f.cut_command = op;
+                f.cut_progress = p;
+                EXPECT_EQ(security::provision_key(f.device(), kKeySector, key, {}),
+                          security::ProvisionResult::FlashError);
+                after_cut = f.image();
+            }
+            FakeFtfe rebooted(after_cut);
+            security::SipHashKey loaded{};
+            const security::KeyStatus s = security::load_key(rebooted.device(), kKeySector, loaded);
+            if (s == security::KeyStatus::Present) {
+                EXPECT_EQ(std::memcmp(loaded.bytes, key.bytes, sizeof key.bytes), 0);
+                EXPECT_TRUE(op + 1 == ops && p == kPhraseBytes) << op << " " << p;
+                ++present;
+                continue;
+            }
+            // A torn key counts as none: provisioning again needs no strap.
+            ASSERT_EQ(security::provision_key(rebooted.device(), kKeySector, key, {}),
+                      security::ProvisionResult::Written)
+                << op << " " << p;
+            ASSERT_EQ(security::load_key(rebooted.device(), kKeySector, loaded),
+                      security::KeyStatus::Present);
+        }
+    }
+    EXPECT_EQ(present, 1);
+}
+
+}  // namespace
+}  // namespace mht::k64f

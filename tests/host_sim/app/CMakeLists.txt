@@ -1,0 +1,19 @@
+# Closed-loop scenario tests: each runs mht_sim (the real program, CLI and exit codes) on a
+# manoeuvre and checks its metrics.json.
+find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+include(GoogleTest)
+
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(src ${sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+    target_compile_definitions(${name} PRIVATE
+        MHT_SIM_PATH="$<TARGET_FILE:mht_sim>"
+        MHT_SCENARIO_OUT="${CMAKE_CURRENT_BINARY_DIR}/out"
+        MHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    add_dependencies(${name} mht_sim)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT 300)
+endforeach()

@@ -1,0 +1,33 @@
+// The paper's ramp manoeuvre (Sec. IV-C, Figs. 10-12) on the physical calibration: the range
+// is reached within 9 s while the posture controller keeps the chassis level.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/host_sim/app/scenario_support.hpp"
+
+namespace {
+
+using namespace mht::scenario_test;
+
+TEST(PaperRamp, ReachesTheRangeAndHoldsThePosture) {
+    const SimRun r = run_sim("--scenario ramp --controller paper --calibration physical", "ramp_physical");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const nlohmann::json m = read_metrics(r);
+    ASSERT_FALSE(m["reach_time_s"].is_null());
+    std::printf("ramp/physical: reach %.2f s (paper 9), max pitch error %.2f deg (paper 3), "
+                "height error %.4f m (paper 0.004), max roll error %.2f deg (paper 0)\n",
+                m["reach_time_s"].get<double>(), m["max_pitch_error_deg"].get<double>(),
+                m["height_error_ss_m"].get<double>(), m["max_roll_error_deg"].get<double>());
+    EXPECT_LE(m["reach_time_s"].get<double>(), 9.0);
+    EXPECT_LE(m["max_pitch_error_deg"].get<double>(), 3.0);
+    EXPECT_LE(m["height_error_ss_m"].get<double>(), 0.004);
+    EXPECT_LE(m["max_roll_error_deg"].get<double>(), 0.5);
+    EXPECT_LE(std::abs(m["final_range_error_m"].get<double>()), 0.05);
+    EXPECT_GE(m["min_range_m"].get<double>(), 0.5);
+    // The turn override held omega_d at 0: the robot drove straight up.
+    EXPECT_LE(std::abs(m["mean_turn_rate_cmd_dps"].get<double>()), 1e-9);
+    EXPECT_TRUE(m["faults"].empty()) << m["faults"].dump();
+}
+
+}  // namespace

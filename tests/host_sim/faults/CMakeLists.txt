@@ -1,0 +1,2 @@
+# Tests of host_sim/faults/ (they link the simulator library).
+mht_add_tests(LABEL unit LINK mht_sim_core)
