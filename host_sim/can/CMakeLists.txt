@@ -24,10 +24,10 @@ endif()
 add_executable(mht_ctl mht_ctl_main.cpp operator_console.cpp)
 target_link_libraries(mht_ctl PRIVATE mht_can_host mht_firmware CLI11::CLI11 mht_host_warnings)
 
-# HIL tests: each boots the vcan VM (tools/vcan-vm) and runs tests/hil/*.sh inside it. Once,
+# HIL tests: each boots the vcan VM (tools/vcan-vm) and runs tests/host_sim/can/*.sh inside it. Once,
 # in the plain build (a sanitizer build's binaries would need their runtime in the guest).
 if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
-    file(GLOB hil_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/hil/hil_*.sh)
+    file(GLOB hil_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/host_sim/can/hil_*.sh)
     foreach(script ${hil_tests})
         get_filename_component(name ${script} NAME_WE)
         add_test(NAME ${name} COMMAND ${script})

@@ -1,5 +1,5 @@
 # The MuJoCo plant ("--plant mujoco"): MJCF generator, MujocoPlant, error handling, its tests
-# (tests/mujoco/) and the real-time-factor benchmark. Debian's libmujoco-dev 2.2.2; its CMake
+# (tests/host_sim/mujoco/) and the real-time-factor benchmark. Debian's libmujoco-dev 2.2.2; its CMake
 # config also needs libqhull-dev (an include path it exports) and OpenGL (find_dependency).
 find_package(mujoco 2.2 QUIET)
 if(NOT mujoco_FOUND)
@@ -24,7 +24,7 @@ target_link_libraries(mht_mujoco_rtf PRIVATE mht_mujoco mht_host_warnings)
 # Tests.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-file(GLOB mujoco_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/mujoco/*_test.cpp)
+file(GLOB mujoco_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/host_sim/mujoco/*_test.cpp)
 foreach(src ${mujoco_tests})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})

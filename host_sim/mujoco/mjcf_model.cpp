@@ -25,7 +25,7 @@
 //   cone is isotropic.
 // * impratio 10: with an elliptic cone, the friction rows get 1/impratio of the normal rows'
 //   regularisation, so static friction holds without the slow creep soft constraints
-//   otherwise allow. Measured, braked robot on the 10 deg ramp (tests/mujoco): 1.4 mm/s with
+//   otherwise allow. Measured, braked robot on the 10 deg ramp (tests/host_sim/mujoco): 1.4 mm/s with
 //   impratio 1, of which 1.0 mm/s is the tyres sliding; 0.5 mm/s with impratio 10, of which
 //   0.4 mm/s is the closed valves' leakage (the wheels turn).
 // * noslip_iterations 0: the noslip post-pass removes the last 0.1 mm/s of tyre slip (0.4 mm/s
@@ -53,7 +53,7 @@
 //   contact across the tyre's width, at 4.5x the contacts and 3x the step time.
 // * ground: a plane at the profile's lowest height; each segment above it a box whose top
 //   face is the segment (write_terrain), so the ramp and its platform are the scenario's
-//   TerrainProfile exactly (tests/mujoco/mjcf_model_test.cpp casts rays at it).
+//   TerrainProfile exactly (tests/host_sim/mujoco/mjcf_model_test.cpp casts rays at it).
 // * autolimits: joint ranges and actuator force ranges are limited because they are given.
 
 namespace mht::mujoco {

@@ -1,5 +1,5 @@
 # Vision leader tracker (issue 10): the tracker library, the synthetic camera, calibration
-# fitting, the CLIs mht_tracker and mht_synth_camera, a benchmark, and the tests in tests/vision.
+# fitting, the CLIs mht_tracker and mht_synth_camera, a benchmark, and the tests in tests/host_sim/vision.
 #
 # Debian's minimal OpenCV 4.6 module packages (libopencv-{core,imgproc,video,imgcodecs,
 # videoio}-dev) ship no CMake config or pkg-config file (those come with the large
@@ -87,12 +87,12 @@ find_package(benchmark REQUIRED)
 add_executable(mht_tracker_bench tracker_bench.cpp)
 target_link_libraries(mht_tracker_bench PRIVATE mht_vision benchmark::benchmark mht_vision_warnings)
 
-# Tests live in tests/vision (one gtest executable per *_test.cpp, like tests/firmware/<folder>).
+# Tests live in tests/host_sim/vision (one gtest executable per *_test.cpp, like tests/firmware/<folder>).
 find_package(GTest REQUIRED)
 include(GoogleTest)
-add_library(mht_vision_test_support STATIC ${MHT_ROOT}/tests/vision/vision_test_support.cpp)
+add_library(mht_vision_test_support STATIC ${MHT_ROOT}/tests/host_sim/vision/vision_test_support.cpp)
 target_link_libraries(mht_vision_test_support PUBLIC mht_vision PRIVATE mht_vision_warnings)
-file(GLOB MHT_VISION_TESTS CONFIGURE_DEPENDS ${MHT_ROOT}/tests/vision/*_test.cpp)
+file(GLOB MHT_VISION_TESTS CONFIGURE_DEPENDS ${MHT_ROOT}/tests/host_sim/vision/*_test.cpp)
 foreach(src ${MHT_VISION_TESTS})
     get_filename_component(stem ${src} NAME_WE)
     # vision_<stem>: no clash with the tests/firmware and tests/host_sim targets.
@@ -111,7 +111,7 @@ endforeach()
 # The real programs end to end: synthetic sequence -> mht_tracker -> CSV, and exit status 2
 # with a message for malformed input.
 add_test(NAME vision_cli_end_to_end
-         COMMAND bash ${MHT_ROOT}/tests/vision/cli_end_to_end.sh
+         COMMAND bash ${MHT_ROOT}/tests/host_sim/vision/cli_end_to_end.sh
                  $<TARGET_FILE:mht_synth_camera> $<TARGET_FILE:mht_tracker>)
 set_tests_properties(vision_cli_end_to_end PROPERTIES LABELS vision TIMEOUT 120)
 
@@ -120,7 +120,7 @@ set_tests_properties(vision_cli_end_to_end PROPERTIES LABELS vision TIMEOUT 120)
 # the guest).
 if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
     add_test(NAME vision_can_vm
-             COMMAND bash ${MHT_ROOT}/tests/vision/vision_can_vm.sh
+             COMMAND bash ${MHT_ROOT}/tests/host_sim/vision/vision_can_vm.sh
                      $<TARGET_FILE:mht_synth_camera> $<TARGET_FILE:mht_tracker>)
     set_tests_properties(vision_can_vm PROPERTIES LABELS "vision;vm" TIMEOUT 600 RUN_SERIAL TRUE)
 endif()

@@ -8,12 +8,12 @@
 # PROVISION strap); after a restart the key is loaded from flash with a new boot epoch and
 # the development key's commands are refused as forged. A parameter saved with `param save`
 # (ParamSave) is in force after that restart.
-#   MHT_BIN_DIR=build/host/bin tests/hil/hil_ctl.sh
+#   MHT_BIN_DIR=build/host/bin tests/host_sim/can/hil_ctl.sh
 set -uo pipefail
 
-repo=$(cd "$(dirname "$0")/../.." && pwd)
-# shellcheck source=tests/hil/vcan_vm_retry.bash
-. "$repo/tests/hil/vcan_vm_retry.bash"
+repo=$(cd "$(dirname "$0")/../../.." && pwd)
+# shellcheck source=tests/host_sim/can/vcan_vm_retry.bash
+. "$repo/tests/host_sim/can/vcan_vm_retry.bash"
 cd "$repo"  # the guest runs COMMAND in this folder
 export MHT_BIN_DIR=${MHT_BIN_DIR:-$repo/build/host/bin}
 "$repo/tools/vcan-vm" --prepare >/dev/null || { echo "FAIL vcan-vm --prepare"; exit 1; }

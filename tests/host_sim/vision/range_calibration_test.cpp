@@ -6,7 +6,7 @@
 
 #include "host_sim/vision/calibration_fit.hpp"
 #include "host_sim/vision/input_error.hpp"
-#include "tests/vision/vision_test_support.hpp"
+#include "tests/host_sim/vision/vision_test_support.hpp"
 
 namespace mht::vision::test {
 namespace {

@@ -13,12 +13,12 @@
 #  - then a valid ESTOP, with no AuthTag (stopping needs no key): within 2 control periods
 #    (voltage frame sets) every voltage is 0, and candump shows a FirmwareStatus frame with
 #    mode ESTOP.
-#   MHT_BIN_DIR=build/host/bin tests/hil/hil_interop.sh
+#   MHT_BIN_DIR=build/host/bin tests/host_sim/can/hil_interop.sh
 set -uo pipefail
 
-repo=$(cd "$(dirname "$0")/../.." && pwd)
-# shellcheck source=tests/hil/vcan_vm_retry.bash
-. "$repo/tests/hil/vcan_vm_retry.bash"
+repo=$(cd "$(dirname "$0")/../../.." && pwd)
+# shellcheck source=tests/host_sim/can/vcan_vm_retry.bash
+. "$repo/tests/host_sim/can/vcan_vm_retry.bash"
 cd "$repo"  # the guest runs COMMAND in this folder
 export MHT_BIN_DIR=${MHT_BIN_DIR:-$repo/build/host/bin}
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/hil_interop.XXXXXX")

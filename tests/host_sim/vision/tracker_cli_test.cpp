@@ -13,7 +13,7 @@
 
 #include "host_sim/vision/csv_table.hpp"
 #include "host_sim/vision/tracker_cli.hpp"
-#include "tests/vision/vision_test_support.hpp"
+#include "tests/host_sim/vision/vision_test_support.hpp"
 
 namespace mht::vision::test {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cstring>
 
-#include "tests/mujoco/mujoco_test_support.hpp"
+#include "tests/host_sim/mujoco/mujoco_test_support.hpp"
 
 namespace {
 

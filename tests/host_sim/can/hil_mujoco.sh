@@ -5,12 +5,12 @@
 # host_sim/mujoco/plant_selection.hpp, and MuJoCo is deterministic, so nothing may differ; the
 # kinematic run of the same options must differ (the plant really is MuJoCo's).
 # Short (quarter_circle, 5 s set-up + 2 s): MuJoCo runs ~0.3x real time under TCG.
-#   MHT_BIN_DIR=build/host/bin MHT_SIM=build/host/bin/mht_sim tests/hil/hil_mujoco.sh
+#   MHT_BIN_DIR=build/host/bin MHT_SIM=build/host/bin/mht_sim tests/host_sim/can/hil_mujoco.sh
 set -uo pipefail
 
-repo=$(cd "$(dirname "$0")/../.." && pwd)
-# shellcheck source=tests/hil/vcan_vm_retry.bash
-. "$repo/tests/hil/vcan_vm_retry.bash"
+repo=$(cd "$(dirname "$0")/../../.." && pwd)
+# shellcheck source=tests/host_sim/can/vcan_vm_retry.bash
+. "$repo/tests/host_sim/can/vcan_vm_retry.bash"
 cd "$repo"  # the guest runs COMMAND in this folder
 bin=${MHT_BIN_DIR:-$repo/build/host/bin}
 sim=${MHT_SIM:-$bin/mht_sim}

@@ -6,7 +6,7 @@
 #include "host_sim/vision/input_error.hpp"
 #include "host_sim/vision/intrinsics.hpp"
 #include "host_sim/vision/leader_geometry.hpp"
-#include "tests/vision/vision_test_support.hpp"
+#include "tests/host_sim/vision/vision_test_support.hpp"
 
 namespace mht::vision::test {
 namespace {

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "host_sim/vision/calibration_fit.hpp"
-#include "tests/vision/vision_test_support.hpp"
+#include "tests/host_sim/vision/vision_test_support.hpp"
 
 namespace mht::vision::test {
 namespace {

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "host_sim/vision/vision_leader_camera.hpp"
-#include "tests/vision/vision_test_support.hpp"
+#include "tests/host_sim/vision/vision_test_support.hpp"
 
 namespace mht::vision::test {
 namespace {

@@ -1,4 +1,4 @@
-#include "tests/vision/vision_test_support.hpp"
+#include "tests/host_sim/vision/vision_test_support.hpp"
 
 #include <algorithm>
 #include <atomic>

@@ -4,7 +4,7 @@
 # candump records them; one 0x210 frame per camera frame, 8 bytes each, sequence = frame mod 16.
 # Usage: vision_can_vm.sh MHT_SYNTH_CAMERA MHT_TRACKER
 set -uo pipefail
-repo=$(cd "$(dirname "$0")/../.." && pwd)
+repo=$(cd "$(dirname "$0")/../../.." && pwd)
 synth=$1
 tracker=$2
 work=$(mktemp -d "${TMPDIR:-/tmp}/vision_can_vm.XXXXXX")

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/vision/vision_test_support.hpp"
+#include "tests/host_sim/vision/vision_test_support.hpp"
 
 namespace mht::vision::test {
 namespace {

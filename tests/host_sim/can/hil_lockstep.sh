@@ -8,12 +8,12 @@
 #     command-watchdog fault within the watchdog time (0.5 s) + 1 control period of the last
 #     setpoint frame in the candump log, the wheels stop, the posture is held.
 # Prints the VM's boot+test time and the lockstep real-time factor inside the VM.
-#   MHT_BIN_DIR=build/host/bin MHT_SIM=build/host/bin/mht_sim tests/hil/hil_lockstep.sh
+#   MHT_BIN_DIR=build/host/bin MHT_SIM=build/host/bin/mht_sim tests/host_sim/can/hil_lockstep.sh
 set -uo pipefail
 
-repo=$(cd "$(dirname "$0")/../.." && pwd)
-# shellcheck source=tests/hil/vcan_vm_retry.bash
-. "$repo/tests/hil/vcan_vm_retry.bash"
+repo=$(cd "$(dirname "$0")/../../.." && pwd)
+# shellcheck source=tests/host_sim/can/vcan_vm_retry.bash
+. "$repo/tests/host_sim/can/vcan_vm_retry.bash"
 cd "$repo"  # the guest runs COMMAND in this folder
 bin=${MHT_BIN_DIR:-$repo/build/host/bin}
 sim=${MHT_SIM:-$bin/mht_sim}

@@ -9,7 +9,7 @@
 #include "firmware/can/message_table.hpp"
 #include "host_sim/vision/can_measurement_sink.hpp"
 #include "host_sim/vision/input_error.hpp"
-#include "tests/vision/vision_test_support.hpp"
+#include "tests/host_sim/vision/vision_test_support.hpp"
 
 namespace mht::vision::test {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "host_sim/vision/ball_edge_fit.hpp"
 #include "host_sim/vision/leader_geometry.hpp"
-#include "tests/vision/vision_test_support.hpp"
+#include "tests/host_sim/vision/vision_test_support.hpp"
 
 namespace mht::vision::test {
 namespace {

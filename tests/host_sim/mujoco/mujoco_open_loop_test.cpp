@@ -5,7 +5,7 @@
 
 #include <cstdio>
 
-#include "tests/mujoco/mujoco_test_support.hpp"
+#include "tests/host_sim/mujoco/mujoco_test_support.hpp"
 
 namespace {
 
