@@ -14,7 +14,7 @@
 
 #include <cstdint>
 
-#include "firmware/app/modes.hpp"
+#include "firmware/core/modes.hpp"
 #include "firmware/params/param_validation.hpp"
 #include "firmware/params/params.hpp"
 #include "firmware/storage/bank_store.hpp"

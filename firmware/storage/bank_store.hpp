@@ -21,11 +21,6 @@ struct BankLayout {
     uint32_t bank_sector[2];
 };
 
-// a is a later sequence number than b (serial-number arithmetic, RFC 1982 style).
-constexpr bool sequence_newer(uint32_t a, uint32_t b) {
-    return static_cast<int32_t>(a - b) > 0;
-}
-
 // The owner's verdict on a committed, CRC-correct record: `payload` holds the first
 // `available` = min(length, capacity) of its `length` bytes.
 struct PayloadCheck {

@@ -161,7 +161,7 @@ GROUPS = [
     # This needs a lost frame to cost only itself: the E2E alive-counter check accepts a counter
     # jump on measurement frames (e2e.hpp). Under the strict +1 rule the frame after each loss
     # was refused too, and the same 60 s run would see ~4 stale events at 0.12 s, ~0.04 even at
-    # 0.19 s. Tested: tests/unit/control_step_fault_detection_test.cpp (10 runs of 60 s at p = 0.2).
+    # 0.19 s. Tested: tests/firmware/app/control_step_fault_detection_test.cpp (10 runs of 60 s at p = 0.2).
     ("timeout", "staleness of inputs (a stale input is a fault, or LEADER_LOST)", [
         (57, "timeout.joints", "timeout.joints", "0.125", "0.005", "1.0", "s", "older joint feedback is stale: FAULT"),
         (58, "timeout.imu", "timeout.imu", "0.125", "0.005", "1.0", "s", "an older IMU sample is stale: FAULT"),
