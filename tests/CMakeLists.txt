@@ -23,8 +23,8 @@ add_library(mht_test_support INTERFACE)
 target_include_directories(mht_test_support INTERFACE ${PROJECT_SOURCE_DIR})
 
 foreach(dir firmware/math firmware/robot firmware/control firmware/estimation firmware/can
-            firmware/security firmware/storage firmware/app firmware/reference hal/k64f
-            host_sim/plant host_sim/faults host_sim/scenario host_sim/app)
+            firmware/security firmware/params firmware/app firmware/reference hal/k64f
+            host_sim/plant host_sim/sim host_sim/faults host_sim/scenario host_sim/app)
     add_subdirectory(${dir})
 endforeach()
 

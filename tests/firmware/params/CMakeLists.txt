@@ -1,0 +1,2 @@
+# Tests of firmware/params/ (one executable per *_test.cpp, tests/CMakeLists.txt mht_add_tests).
+mht_add_tests(LABEL unit)
