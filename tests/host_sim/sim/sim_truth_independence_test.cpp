@@ -9,9 +9,8 @@
 //    large: its height estimate, hip-to-wheel depth + r_w, reads 1 cm high): the controller holds
 //    the wrong estimate on the setpoint, and the truth-based height figure shows the 1 cm.
 //
-// Each run is mht_sim's computation in-process: SimSession, the in-memory bus with the
-// firmware's CanIo and the plant's CAN node, and the firmware's ControlStep, ticked as run_app()
-// does.
+// Each run is mht_sim's computation in-process: SimSession, the in-memory bus with the plant's
+// CAN node, and the firmware's CanIo and ControlStep, ticked as App::tick() does.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,8 +18,10 @@
 #include <memory>
 #include <vector>
 
+#include "firmware/app/can_io.hpp"
 #include "firmware/app/control_step.hpp"
 #include "firmware/params/params.hpp"
+#include "host_sim/can/command_key.hpp"
 #include "host_sim/can/in_process_bus.hpp"
 #include "host_sim/plant/calibration.hpp"
 #include "host_sim/scenario/scenario.hpp"
@@ -39,22 +40,38 @@ struct Recorded {
     RunMetrics metrics;
 };
 
-// `report` may change the outputs the bus carries (telemetry only, in these tests).
+// `report` may change the outputs the bus carries (telemetry only, in these tests). The loop is
+// App::tick() on sim_hal.cpp's board (RAM key, every report every tick), with the step and its
+// CAN I/O owned here so the outputs can be reached between the step and the frames.
 Recorded run(const std::string& scenario, const Params<Q16>& params,
         const std::function<void(StepOutputs<Q16>&)>& report = nullptr) {
     SimConfig config{load_builtin_scenario(scenario), physical_calibration(), 1};
     SimSession session(config);
     auto step = std::make_unique<ControlStep<Q16>>(params);
     EXPECT_TRUE(step->init_status().ok());
-    hostcan::InProcessBus bus(session, step.get());
+    hostcan::InProcessBus bus(session);
+    auto io = std::make_unique<CanIo>();
+    io->use_posture_default(step->params().posture_default);
+    io->set_report_every_tick(true);
+    io->set_auth_key(hostcan::kDevelopmentKey, hostcan::kInProcessEpoch);
     auto in = std::make_unique<StepInputs<Q16>>();
     auto out = std::make_unique<StepOutputs<Q16>>();
-    while (session.running()) {  // run_app()'s loop
+    can::CanFrame frames[CanIo::kMaxTxFrames];
+    for (;;) {  // run_app()'s loop: hal::running() ends the last tick, then asks the session
+        bus.end_tick();
+        if (!session.running()) break;
         session.advance_tick();
-        bus.read_inputs(*in);
+        bus.begin_tick();
+        can::CanFrame frame;
+        uint32_t rx_us = 0;
+        while (bus.receive(frame, rx_us)) io->receive(frame, rx_us);
+        io->set_bus_off(bus.bus_off(), session.now_us());
+        io->serve_params(*step);
+        io->fill_inputs(*in, session.now_us());
         step->run(*in, *out);
         if (report) report(*out);
-        bus.write_outputs(*out);
+        const int n = io->make_frames(*out, 0, frames, CanIo::kMaxTxFrames);
+        for (int i = 0; i < n; ++i) bus.send(frames[i]);
     }
     return {session.rows(), compute_metrics(session.rows(), {session.config().scenario.leader.last_stop_time_s()})};
 }
