@@ -6,7 +6,9 @@
 // its rate limit, and only within +-159 deg of the chassis axis. The ball is seen only inside
 // the camera's field of view (62 deg, +-31 deg about the pan angle); a frame without it has
 // quality 0 (the firmware ignores it). The bearing is the pan angle plus the ball's angle in
-// the image, so it is the true bearing plus the noise whenever the ball is in view.
+// the image, so it is the true bearing plus the noise whenever the ball is in view. Without the
+// ball for search_dwell_s the unit searches: it looks at the last sighting +-40, +-80 ...
+// deg in turn (within its range), dwelling search_dwell_s at each, until it sees the ball.
 #pragma once
 
 #include <algorithm>
@@ -31,6 +33,8 @@ struct CameraParams {
     // The tracking loop's slew limit: below the unit's 300 deg/s (FLIR datasheet), as a
     // pan command loop at the frame rate would; assumed.
     double pan_rate_limit_radps = 60.0 * M_PI / 180.0;
+    double search_step_rad = 40.0 * M_PI / 180.0;  // under the 62 deg field of view: no gap
+    double search_dwell_s = 0.3;
 };
 
 struct CameraFrame {
@@ -62,16 +66,48 @@ public:
                           params_.pan_limit_rad);
         if (std::abs(std::remainder(true_bearing_rad - pan_, 2.0 * M_PI)) > params_.half_field_of_view_rad) {
             pending_.push_back({t, 0.0, 0.0, ++sequence_, 0});  // the ball is out of the image
+            search_next(t);
             return;
         }
+        last_seen_s_ = t;
+        search_index_ = 0;
         std::normal_distribution<double> unit(0.0, 1.0);
         const double sigma_r = params_.range_sigma_fraction * true_range_m + params_.range_sigma_m;
         const double range = std::max(0.0, true_range_m + sigma_r * unit(rng_));
         const double bearing = std::remainder(true_bearing_rad + params_.bearing_sigma_rad * unit(rng_), 2.0 * M_PI);
         pending_.push_back({t, range, bearing, ++sequence_});
         pan_target_ = bearing;
+        sighting_ = bearing;
+        target_since_s_ = t;
     }
     double pan_rad() const { return pan_; }
+
+private:
+    // The search pattern: sighting, +1, -1, +2, -2 ... steps, each for the dwell time once the
+    // pan has arrived; outside the pan's range a step is skipped, after the widest it restarts.
+    void search_next(double now_s) {
+        if (now_s - last_seen_s_ < params_.search_dwell_s) return;
+        const bool arrived = std::abs(pan_target_ - pan_) < 1e-9;
+        if (!arrived || now_s - target_since_s_ < params_.search_dwell_s) return;
+        for (int tries = 0; tries < 64; ++tries) {
+            ++search_index_;
+            const int k = (search_index_ + 1) / 2;
+            const double offset = (search_index_ % 2 == 1 ? 1.0 : -1.0) * k * params_.search_step_rad;
+            if (k * params_.search_step_rad > 2.0 * params_.pan_limit_rad) {
+                search_index_ = 0;
+                pan_target_ = std::clamp(sighting_, -params_.pan_limit_rad, params_.pan_limit_rad);
+                break;
+            }
+            const double target = sighting_ + offset;
+            if (std::abs(target) <= params_.pan_limit_rad) {
+                pan_target_ = target;
+                break;
+            }
+        }
+        target_since_s_ = now_s;
+    }
+
+public:
 
     // The newest frame whose delivery time has passed, if any was ever delivered.
     std::optional<CameraFrame> newest_delivered(double now_s) {
@@ -90,6 +126,9 @@ private:
     uint64_t frame_index_ = 0;
     uint32_t sequence_ = 0;
     double pan_ = 0.0, pan_target_ = 0.0;  // rad, about the chassis axis
+    double sighting_ = 0.0;                 // rad, the last bearing the ball was seen at
+    double last_seen_s_ = 0.0, target_since_s_ = 0.0;
+    int search_index_ = 0;
     std::deque<CameraFrame> pending_;
     std::optional<CameraFrame> delivered_;
 };

@@ -30,10 +30,11 @@ TEST_P(VisionAcquisition, SearchFindsAndSettles) {
     char name[64];
     std::snprintf(name, sizeof name, "vision_acquire_%g_%g", l.x, l.y);
     char csv[128];
-    std::snprintf(csv, sizeof csv, "t,x,y\n0,%g,%g\n15,%g,%g\n", l.x, l.y, l.x, l.y);
+    // 40 s: the paper law on the twin turns onto a still leader 27-60 deg off in up to ~25 s.
+    std::snprintf(csv, sizeof csv, "t,x,y\n0,%g,%g\n40,%g,%g\n", l.x, l.y, l.x, l.y);
     const std::string path = out_dir_for("vision_acquire_inputs") + "/" + name + ".csv";
     write_text(path, csv);
-    const SimRun r = run_sim("--leader-csv " + path + " --range 1 --bearing 0 --duration 15" + kVision, name);
+    const SimRun r = run_sim("--leader-csv " + path + " --range 1 --bearing 0 --duration 40" + kVision, name);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const nlohmann::json m = read_metrics(r);
     ASSERT_FALSE(m["settle_time_s"].is_null()) << r.output;

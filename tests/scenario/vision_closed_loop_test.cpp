@@ -90,7 +90,9 @@ void expect_settles(const json& m) {
 }
 
 void compare(const std::string& controller) {
-    const std::string base = "--scenario quarter_circle --calibration physical --duration 25 --controller " + controller;
+    // 17 s after the leader's stop: the paper law is back at the setpoint ~12 s after it on the
+    // twin (the robot's 10 s +-30%).
+    const std::string base = "--scenario quarter_circle --calibration physical --duration 35 --controller " + controller;
     SimRun rm, rv;
     const json model = run(base, "vision_closed_loop_model_" + controller, &rm);
     const json vision = run(base + kVision, "vision_closed_loop_vision_" + controller, &rv);
@@ -121,8 +123,10 @@ void compare(const std::string& controller) {
     EXPECT_EQ(ev.ticks_without, 0);
     EXPECT_LE(ev.max_range_m, 0.08);
     EXPECT_LE(ev.max_bearing_deg, 2.0);
-    EXPECT_NEAR(vision["max_range_error_m"].get<double>(), model["max_range_error_m"].get<double>(), 0.05);
-    EXPECT_NEAR(vision["max_bearing_error_deg"].get<double>(), model["max_bearing_error_deg"].get<double>(), 2.0);
+    // No worse than the model run (a better tracker may do better: on the twin the paper law's
+    // 22 deg lag is as much the noise realisation's as the sensor's).
+    EXPECT_LE(vision["max_range_error_m"].get<double>(), model["max_range_error_m"].get<double>() + 0.05);
+    EXPECT_LE(vision["max_bearing_error_deg"].get<double>(), model["max_bearing_error_deg"].get<double>() + 2.0);
 }
 
 TEST(VisionClosedLoop, QuarterCirclePaperSettlesLikeTheModelSensor) { compare("paper"); }
@@ -133,8 +137,8 @@ TEST(VisionClosedLoop, QuarterCircleEnhancedSettlesLikeTheModelSensor) { compare
 // camera's 62 deg field of view faster than the pan-tilt unit follows, so the tracker loses
 // the ball and the frames have quality 0 until the search finds it again (1 s later, then one
 // look at a time: vision_acquisition_test). The firmware goes LEADER_LOST (timeout.leader
-// 0.3 s) and the robot stops; the noise model, which sees through any angle inside the pan
-// limit, keeps it in FOLLOW.
+// 0.3 s) and the robot stops; the noise-model sensor, with the same pan-tilt unit and field
+// of view (host_sim/sensors/leader_camera.hpp), loses it as well.
 TEST(VisionClosedLoop, LostBallGivesLeaderLost) {
     const std::string csv = out_dir_for("vision_closed_loop_lost") + "_leader.csv";
     write_text(csv, "t,x,y\n0,1.5,0\n2.0,1.5,0\n2.05,-0.35,2.0\n5,-0.35,2.0\n");
@@ -163,7 +167,8 @@ TEST(VisionClosedLoop, LostBallGivesLeaderLost) {
     EXPECT_GT(lost_at, 2.0);
     EXPECT_LT(lost_at, 2.0 + 0.3 + 0.2);   // the frame age at the leap + timeout.leader + a tick or two
     EXPECT_LT(final_speed, 0.02);          // stopped
-    EXPECT_FALSE(model_lost);
+    // The noise-model sensor has the same pan-tilt unit and field of view: it loses the leap too.
+    EXPECT_TRUE(model_lost);
 }
 
 // A malformed --vision-size is bad input.
