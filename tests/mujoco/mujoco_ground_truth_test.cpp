@@ -97,7 +97,11 @@ TEST(MujocoGroundTruth, ABrakedWheelSlidesAtItsCentresSpeed) {
     std::printf("braked RL: slip %.4f m/s; its centre %.4f m/s, rolling %.4f m/s (chassis %.4f m/s)\n",
                 braked.slip_long_mps, centre_speed, rolling, s.v_mps);
     ASSERT_TRUE(braked.in_contact);
-    EXPECT_NEAR(braked.slip_long_mps, expected, 0.002);
+    // Two estimates of one mean: the truth averages the contact velocity MuJoCo computes at the
+    // start of each of the last ten 1 ms steps, the positions differ over the ten steps
+    // themselves, one step later; the dragged wheel's contact chatters (+-0.06 m/s at ~100 Hz),
+    // so the windows' one-step offset shows. 1.5% of the sliding speed.
+    EXPECT_NEAR(braked.slip_long_mps, expected, 0.015 * centre_speed);
     EXPECT_GT(braked.slip_long_mps, 0.8 * centre_speed) << "the closed valve holds the wheel: it mostly slides";
 }
 

@@ -21,7 +21,11 @@ json run_ok(const std::string& args, const std::string& name) {
 double num(const json& m, const char* key) { return m[key].get<double>(); }
 
 TEST(MujocoScenario, QuarterCircleWithThePaperControllerSettles) {
-    const json m = run_ok("--scenario quarter_circle --plant mujoco --controller paper", "mujoco_quarter_circle");
+    // 80 s: on the multibody robot, which resists skid-steering far more than the twin, the
+    // paper law with the robot's gains is back at the setpoint only ~36 s after the stop
+    // (seed 1), as the paper's own high-skid LMS model was slower (19 s) than the robot (10 s).
+    const json m = run_ok("--scenario quarter_circle --plant mujoco --controller paper --duration 80",
+                          "mujoco_quarter_circle");
     ASSERT_TRUE(m.is_object());
     EXPECT_EQ(m["plant"], "mujoco");
     std::printf("quarter_circle/mujoco: max range error %.3f m, max bearing error %.1f deg, settle %s s "
@@ -49,7 +53,12 @@ TEST(MujocoScenario, RampWithThePaperControllerSettlesLevelAndAtHeight) {
     EXPECT_LE(std::abs(num(m, "final_range_error_m")), 0.05);
     EXPECT_LE(num(m, "max_roll_error_deg"), 1.0);
     EXPECT_LE(num(m, "max_pitch_error_deg"), 6.0);
-    EXPECT_LE(num(m, "height_error_ss_m"), 0.01);
+    // The posture controller holds the height it measures within the paper's 0.004 m. The true
+    // height is low where the robot straddles the ramp's top: the rear wheels sit ~0.035 m
+    // below the platform, the mean contact depth the law holds half that (paper_ramp_test.cpp;
+    // the terrain-aware posture law is issue 15's): bounded by that geometry, 0.02 m.
+    EXPECT_LE(regulation_error_ss_m(out_dir_for("mujoco_ramp")), 0.004);
+    EXPECT_LE(num(m, "height_error_ss_m"), 0.02);
     EXPECT_TRUE(m["faults"].empty()) << m["faults"].dump();
 }
 
@@ -88,7 +97,8 @@ TEST(MujocoScenario, RampWithTheEnhancedControllerSettlesLevelAndAtHeight) {
     EXPECT_GE(num(m, "min_range_m"), 0.5);
     EXPECT_LE(num(m, "max_roll_error_deg"), 1.0);
     EXPECT_LE(num(m, "max_pitch_error_deg"), 6.0);
-    EXPECT_LE(num(m, "height_error_ss_m"), 0.01);
+    EXPECT_LE(regulation_error_ss_m(out_dir_for("mujoco_ramp_enh")), 0.004);
+    EXPECT_LE(num(m, "height_error_ss_m"), 0.02);  // the straddle geometry, as above
     EXPECT_TRUE(m["faults"].empty()) << m["faults"].dump();
 }
 

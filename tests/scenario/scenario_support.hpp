@@ -3,7 +3,12 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <sstream>
+#include <utility>
+#include <vector>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -56,6 +61,32 @@ inline std::string read_text(const std::string& path) {
 inline void write_text(const std::string& path, const std::string& text) {
     std::filesystem::create_directories(std::filesystem::path(path).parent_path());
     std::ofstream(path, std::ios::binary) << text;
+}
+
+// Mean |height_est_m - height_cmd_m| over the last 5 s of the time series: how well the
+// posture controller holds the height it measures.
+inline double regulation_error_ss_m(const std::string& dir) {
+    std::ifstream f(dir + "/timeseries.csv");
+    std::string line;
+    std::getline(f, line);
+    std::vector<std::string> names;
+    for (std::stringstream ss(line); std::getline(ss, line, ',');) names.push_back(line);
+    const auto col = [&](const char* n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
+    const long it = col("t"), ie = col("height_est_m"), ic = col("height_cmd_m");
+    std::vector<std::pair<double, double>> rows;  // t, |error|
+    while (std::getline(f, line)) {
+        std::vector<std::string> v;
+        for (std::stringstream ss(line); std::getline(ss, line, ',');) v.push_back(line);
+        if (static_cast<long>(v.size()) <= std::max({it, ie, ic})) continue;
+        rows.emplace_back(std::stod(v[it]), std::abs(std::stod(v[ie]) - std::stod(v[ic])));
+    }
+    if (rows.empty()) return 1e9;
+    const double from = rows.back().first - 5.0;
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& [t, e] : rows)
+        if (t >= from) sum += e, ++n;
+    return sum / n;
 }
 
 }  // namespace mht::scenario_test

@@ -66,6 +66,13 @@ constexpr ParamStoreLayout kLayout{{0, 1}};
 
 Params<Q16> saved_by_format_1() {
     Params<Q16> p = default_params<Q16>();
+    // The record holds every value 053579e had, so also the paper law's defaults of then,
+    // which the twin's fit changed since (tools/params/params.py).
+    p.lf.ki_x = Q16::from_double(0.0);
+    p.lf.kp_y = Q16::from_double(2.0);
+    p.lf.ki_y = Q16::from_double(0.3);
+    p.lf.dead_zone_x = Q16::from_double(0.03);
+    p.lf.dead_zone_y = Q16::from_double(0.035);
     p.lf.kp_x = Q16::from_double(3.5);
     p.pid.hip.kp = Q16::from_double(7.25);
     p.timeout.command = Q16::from_double(0.75);
