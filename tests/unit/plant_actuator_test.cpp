@@ -147,3 +147,37 @@ TEST(WheelDrive, SymmetricLegSpreadLeavesTheChassisInPlace) {
 }
 
 }  // namespace
+
+namespace {
+
+// The ramp manoeuvre's physical limit on the twin: every wheel at the 12 V rail from rest in
+// the ramp posture, legs held, over the scenario's terrain (10 deg, foot 0.8 m ahead, 1.42 m
+// long): the time the chassis takes to close the 2.45 m from the leader's 3.5 m to 1.05 m
+// (the reach band). No controller can reach the range earlier; the enhanced follower's ramp
+// bound is taken from it (tests/scenario/enhanced_vs_paper_test.cpp).
+double ramp_closing_time_s(const mht::sim::PlantCalibration& cal) {
+    using namespace mht;
+    using namespace mht::sim;
+    SkidSteerPlant plant(cal, kDefaultGeometry, TerrainProfile::ramp(0.8, 10.0, 1.42), kRampPosture);
+    JointArray v{};
+    for (int leg = 0; leg < kLegCount; ++leg) v[static_cast<size_t>(3 * leg + 2)] = 12.0;
+    plant.set_voltages(v);
+    for (int k = 1; k <= 3000; ++k) {
+        plant.advance(0.01);
+        if (plant.state().x_m >= 2.45) return 0.01 * k;
+    }
+    return 1e9;
+}
+
+}  // namespace
+
+TEST(RampLimit, FullCommandClosesTheGapNoFasterThanThePhysics) {
+    const double physical = ramp_closing_time_s(mht::sim::physical_calibration());
+    const double lms = ramp_closing_time_s(mht::sim::lms_calibration());
+    std::printf("ramp, full command from rest: 2.45 m in %.2f s (physical), %.2f s (lms)\n", physical, lms);
+    // At the speed limits a kinematic robot would need 2.45 / 0.44 = 5.6 s and 2.45 / 1.4 = 1.75 s;
+    // the hydraulic motors slow under the slope's load and from rest, so the twin needs longer.
+    EXPECT_GT(physical, 2.45 / 0.44);
+    EXPECT_GT(lms, 2.45 / 1.4);
+    EXPECT_LT(physical, 9.0);  // the paper's robot reached its range in 9 s under the paper law
+}
