@@ -77,7 +77,7 @@ TEST(TwinCalibration, PhysicalRampIsThePapersRobot) {
 }
 
 // The LMS run's range error is in its band. Its bearing lag and settle time are not (median
-// 28.4 deg against 37 +-20%, 13.6 s against 19 +-30%, host_sim/plant/calibrations/
+// 28.3 deg against 37 +-20%, 13.6 s against 19 +-30%, host_sim/plant/calibrations/
 // FIT_REPORT.md): within the bounds of the lms file the fit found no plant that turns that much
 // worse while the braked robot still holds on the 10 deg ramp (the tread's static share sits
 // at its lower bound). Those two are printed, not asserted; what is asserted of them is the
