@@ -39,7 +39,7 @@
 // - Q16 precision: integrals and the derivative state are held in Q32.32, so neither loses
 //   small steps nor accumulates rounding. What remains is e_x, e_y's rounding (sin/cos times
 //   the ranges: ~4 LSB at 5 m), which K_P and, through the derivative, ~2 K_D / (tau + dt)
-//   pass to the output. Measured against an exact model: tests/reference/
+//   pass to the output. Measured against an exact model: tests/firmware/reference/
 //   leader_follower_reference_test.cpp.
 #pragma once
 

@@ -1,5 +1,5 @@
 // Posture estimate and posture law, fixed point (and float) against the independent Eigen/double
-// model of tests/reference/leg_reference.hpp.
+// model of tests/firmware/reference/leg_reference.hpp.
 //
 // The law is compared on identical inputs: the reference gets the firmware's own (Q16) estimate
 // and joint angles converted to double, so the figure measures the law's arithmetic, not the
