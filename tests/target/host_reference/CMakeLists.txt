@@ -43,6 +43,18 @@ list(FILTER sim_sources EXCLUDE REGEX "/sim_hal\\.cpp$")
 foreach(f in_process_bus plant_node command_key command_signer)
     list(APPEND sim_sources ${MHT_SOURCE_DIR}/host_sim/can/${f}.cpp)
 endforeach()
+# The built-in plant calibrations compiled in, as host_sim/CMakeLists.txt does.
+file(GLOB calibration_files CONFIGURE_DEPENDS ${MHT_SOURCE_DIR}/host_sim/plant/calibrations/*.json)
+set(MHT_BUILTIN_CALIBRATIONS "")
+foreach(file ${calibration_files})
+    get_filename_component(name ${file} NAME_WE)
+    file(READ ${file} text)
+    string(APPEND MHT_BUILTIN_CALIBRATIONS "    {\"${name}\", R\"mhtjson(${text})mhtjson\"},\n")
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+endforeach()
+configure_file(${MHT_SOURCE_DIR}/host_sim/plant/builtin_calibrations.cpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/builtin_calibrations.cpp @ONLY)
+list(APPEND sim_sources ${CMAKE_CURRENT_BINARY_DIR}/builtin_calibrations.cpp)
 add_executable(pil_record_host pil_record_host.cpp recording_hal.cpp ${sim_sources})
 target_link_libraries(pil_record_host PRIVATE mht_firmware Eigen3::Eigen
                       nlohmann_json::nlohmann_json)
