@@ -18,3 +18,10 @@ foreach(src ${sources})
     add_dependencies(${name} mht_sim mht_plant mht_fw_host mht_ctl mht_tracker mht_synth_camera)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT 300)
 endforeach()
+
+# tools/calibrate-twin evaluates the calibration files as they are against the paper's targets
+# (one seed, no search): the tool, NLopt's import and the report it writes.
+add_test(NAME calibrate_twin_evaluate
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/host_sim/app/check_calibrate_twin.sh
+                 ${PROJECT_SOURCE_DIR}/tools/calibrate-twin $<TARGET_FILE:mht_sim> ${CMAKE_CURRENT_BINARY_DIR}/calibrate-twin)
+set_tests_properties(calibrate_twin_evaluate PROPERTIES LABELS scenario TIMEOUT 120)
