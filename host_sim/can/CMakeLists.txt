@@ -21,7 +21,7 @@ if(TARGET mht_mujoco)
     target_compile_definitions(mht_plant PRIVATE MHT_WITH_MUJOCO)
 endif()
 
-add_executable(mht_ctl mht_ctl_main.cpp operator_console.cpp)
+add_executable(mht_ctl mht_ctl_main.cpp ctl_param_commands.cpp operator_console.cpp)
 target_link_libraries(mht_ctl PRIVATE mht_can_host mht_firmware mht_cli mht_host_warnings)
 
 # HIL tests: each boots the vcan VM (tools/vcan-vm) and runs tests/host_sim/can/*.sh inside it. Once,

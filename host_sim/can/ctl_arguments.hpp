@@ -10,13 +10,9 @@
 #include <string>
 
 #include "firmware/params/param_fields.hpp"
+#include "host_sim/can/ctl_replies.hpp"
 
 namespace mht::ctl {
-
-inline int bad_input(const std::string& m) {
-    std::cerr << "mht_ctl: " << m << "\n";
-    return 2;
-}
 
 struct Setpoints {
     std::optional<double> range, bearing_deg, pitch_deg, roll_deg, height, separation;
