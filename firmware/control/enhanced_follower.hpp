@@ -21,19 +21,15 @@
 //      half the dead-zones parks the follower, once the chassis has stopped turning: both
 //      targets are exactly 0 and the turn-rate integral bleeds, until an error leaves 1.5
 //      times its dead-zone (the range 1.75 times) or the leader moves. The feedback itself has no
-//      dead-zone. So the follower neither creeps on estimate noise nor hunts. (1.5, not
-//      more: 1.5 x 0.02 m is 1.7 deg at 1 m, inside the 2 deg settle band. At 2.5 a robot that
-//      still yawed after parking - MuJoCo's, ramp crests - stayed parked at 2.2 deg, unsettled;
-//      the standing leader's estimate moves ~2 mm, far from waking it.)
+//      dead-zone. So the follower neither creeps on estimate noise nor hunts. (Why 1.5:
+//      firmware/TUNING.md.)
 //   5. Command shaping (command_shaper.hpp): acceleration, harder braking, jerk, and the
 //      speed and turn-rate limits of the posture in use (the turn-rate limit falls as the
 //      wheel separation grows beyond separation_ref: the skid moment grows with it).
 //      Lateral first: while the leader is off the formation line the speed target is held
-//      within max_speed (1 - |e_y| / lateral_first). Braking or backing off and turning
-//      draw on the same wheel torque (hydraulic relief): at the corner the physical robot
-//      turned at 9-11 deg/s instead of 16 while it reversed against a 9 cm range error.
-//      A bearing error grows at v_leader / r (14 deg/s there), a range error the turn
-//      itself shrinks, so the turn goes first (corner seed 4: 6.65 -> 5.2 deg).
+//      within max_speed (1 - |e_y| / lateral_first): braking and turning draw on the same
+//      wheel torque, and a bearing error grows faster than the range error the turn itself
+//      shrinks, so the turn goes first (the measurements: firmware/TUNING.md).
 //   6. Turn-rate servo: skid makes the chassis turn at only a fraction of the kinematic rate
 //      (0.65 on the robot, 0.2 in LMS; more with wider wheel separation). The wheel command is
 //        omega_cmd = omega_d (1 + k_skid s) + turn_kp e + turn_ki Int(w e),
