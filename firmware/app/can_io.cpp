@@ -13,6 +13,8 @@ constexpr uint16_t kFirmwareNode = static_cast<uint16_t>(1u << static_cast<int>(
 static_assert(CanIo::kMaxPendingReadbacks + 1 + 4 + 3 + kLegCount + kLegCount <= CanIo::kMaxTxFrames,
               "make_frames() capacity");
 
+// params_'s scratch set is left unwritten on purpose (param_service.hpp).
+// cppcheck-suppress uninitMemberVar
 CanIo::CanIo() : rx_(kFirmwareNode) {}
 
 can::RxStatus CanIo::receive(const can::CanFrame& frame, uint32_t now_us) {

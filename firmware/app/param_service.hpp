@@ -77,6 +77,7 @@ private:
         Scratch() {}
         Params<Q16> params;
     };
+    // cppcheck-suppress uninitMemberVarPrivate ; left unwritten on purpose (above)
     Scratch scratch_;
 
     storage::FlashDevice flash_{};

@@ -33,6 +33,7 @@ struct BoardState {
     uint32_t tx_failures = 0;
     bool tx_started = false;  // a frame has been sent this tick; since tx_start_us
     uint32_t tx_start_us = 0;
+    // cppcheck-suppress unusedStructMember ; read through flash() below, set at init
     storage::FlashDevice flash{};
     AppBootReport boot{};  // the boot outcome, for a debugger (also reported on CAN)
 };
