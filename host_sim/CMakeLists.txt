@@ -7,28 +7,24 @@ find_package(CLI11 REQUIRED)
 add_library(mht_host_warnings INTERFACE)
 target_compile_options(mht_host_warnings INTERFACE -Wall -Wextra -Wshadow)
 
-# The built-in scenarios: host_sim/scenarios/*.json compiled into the program, so
-# `--scenario NAME` works from any directory. Editing a file re-runs CMake.
-file(GLOB MHT_SCENARIO_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*.json)
-set(MHT_BUILTIN_SCENARIOS "")
-foreach(file ${MHT_SCENARIO_FILES})
-    get_filename_component(name ${file} NAME_WE)
-    file(READ ${file} text)
-    string(APPEND MHT_BUILTIN_SCENARIOS "    {\"${name}\", R\"mhtjson(${text})mhtjson\"},\n")
-    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
-endforeach()
-configure_file(scenario/builtin_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp @ONLY)
-
-# The built-in plant calibrations: host_sim/plant/calibrations/*.json, compiled in the same way.
-file(GLOB MHT_CALIBRATION_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plant/calibrations/*.json)
-set(MHT_BUILTIN_CALIBRATIONS "")
-foreach(file ${MHT_CALIBRATION_FILES})
-    get_filename_component(name ${file} NAME_WE)
-    file(READ ${file} text)
-    string(APPEND MHT_BUILTIN_CALIBRATIONS "    {\"${name}\", R\"mhtjson(${text})mhtjson\"},\n")
-    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
-endforeach()
-configure_file(plant/builtin_calibrations.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_calibrations.cpp @ONLY)
+# JSON files compiled into the programs as {"name", R"(text)"} rows: TEMPLATE's @VAR@ gets
+# the rows of DIR/*.json, written to OUTPUT. Editing a file re-runs CMake.
+function(mht_embed_json dir template var output)
+    file(GLOB files CONFIGURE_DEPENDS ${dir}/*.json)
+    set(${var} "")
+    foreach(file ${files})
+        get_filename_component(name ${file} NAME_WE)
+        file(READ ${file} text)
+        string(APPEND ${var} "    {\"${name}\", R\"mhtjson(${text})mhtjson\"},\n")
+        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+    endforeach()
+    configure_file(${template} ${output} @ONLY)
+endfunction()
+# The built-in scenarios (`--scenario NAME` works from any directory) and plant calibrations.
+mht_embed_json(${CMAKE_CURRENT_SOURCE_DIR}/scenarios scenario/builtin_scenarios.cpp.in
+               MHT_BUILTIN_SCENARIOS ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)
+mht_embed_json(${CMAKE_CURRENT_SOURCE_DIR}/plant/calibrations plant/builtin_calibrations.cpp.in
+               MHT_BUILTIN_CALIBRATIONS ${CMAKE_CURRENT_BINARY_DIR}/builtin_calibrations.cpp)
 
 # Plant, sensors, scenarios, metrics and outputs: everything but the HAL and main().
 add_library(mht_sim_core STATIC
