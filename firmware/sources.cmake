@@ -29,6 +29,7 @@ set(MHT_IO_SOURCES
     ${MHT_FW}/security/key_provisioning.cpp
     ${MHT_FW}/security/key_record.cpp
     ${MHT_FW}/security/siphash.cpp
+    ${MHT_FW}/security/session_mac.cpp
     ${MHT_FW}/storage/bank_store.cpp
     ${MHT_FW}/storage/crc32.cpp
     ${MHT_FW}/storage/record.cpp)

@@ -39,8 +39,8 @@ void App::boot() {
     report.store = io_.param_store_state();
     if (config.announce_boot) {
         io_.make_boot_status(frames_[0]);
-        io_.make_auth_session(frames_[1]);
-        send(frames_, 2);
+        io_.make_auth_session(&frames_[1]);
+        send(frames_, 3);
     }
     board_booted(report);
 }
@@ -55,7 +55,8 @@ void App::tick() {
     io_.serve_params(step_);
     io_.fill_inputs(inputs_, hal::now_us());
     step_.run(inputs_, outputs_);
-    const int n = io_.make_frames(outputs_, hal::now_us() - start_us, frames_, CanIo::kMaxTxFrames);
+    const uint32_t made_us = hal::now_us();
+    const int n = io_.make_frames(outputs_, made_us - start_us, frames_, CanIo::kMaxTxFrames, made_us);
     send(frames_, n);
     hal::watchdog_refresh();
     hal::indicate_mode(static_cast<uint8_t>(outputs_.status.mode));

@@ -1,5 +1,7 @@
 #include "firmware/app/auth_service.hpp"
 
+#include "firmware/security/session_mac.hpp"
+
 namespace mht {
 
 namespace {
@@ -9,7 +11,15 @@ uint32_t clamp_counter_field(uint32_t v) { return v > 0x7FFFFFFFu ? 0x7FFFFFFFu 
 uint16_t clamp_10(uint32_t v) { return v > 1023u ? uint16_t{1023} : static_cast<uint16_t>(v); }
 }  // namespace
 
-AuthService::Verdict AuthService::filter(const can::CanFrame& frame, can::CanFrame& released) {
+AuthService::Verdict AuthService::filter(const can::CanFrame& frame, can::CanFrame& released, uint32_t now_us) {
+    if (frame.id == can::can_id::AuthChallenge) {
+        if (frame.dlc == 8) {
+            nonce_ = 0;
+            for (unsigned i = 0; i < 8; ++i) nonce_ |= uint64_t{frame.data[i]} << (8u * i);
+            session_due_ = true;  // one answer per tick however many challenges came
+        }
+        return Verdict::Consumed;
+    }
     if (frame.id == security::kKeyProvisionId && key_store_attached_) {
         if (provisioning_.on_frame(frame) == security::ProvisioningStep::Done &&
             provisioning_.result() == security::ProvisionResult::Written) {
@@ -19,7 +29,7 @@ AuthService::Verdict AuthService::filter(const can::CanFrame& frame, can::CanFra
     }
     // The gate first: a forged or replayed command never reaches the decoder, so it can
     // neither act nor disturb the E2E state of the genuine sender's ID.
-    switch (gate_.on_frame(frame, released)) {
+    switch (gate_.on_frame(frame, released, now_us)) {
         case security::GateResult::Held:
         case security::GateResult::Rejected:
             return Verdict::Consumed;
@@ -34,6 +44,7 @@ AuthService::Verdict AuthService::filter(const can::CanFrame& frame, can::CanFra
 
 void AuthService::set_key(const security::SipHashKey& key, uint32_t epoch) {
     epoch_ = epoch;
+    key_ = key;
     key_loaded_ = true;
     if (epoch != 0) gate_.set_key(key, epoch);
 }
@@ -56,7 +67,19 @@ void AuthService::make_session(can::CanTransmitter& tx, can::CanFrame& frame) co
     tx.encode(m, frame);
 }
 
-void AuthService::make_errors(can::CanTransmitter& tx, can::CanFrame& frame) const {
+void AuthService::make_session_tag(can::CanTransmitter& tx, can::CanFrame& frame) const {
+    can::FirmwareAuthSessionTagMsg m;
+    if (gate_.has_key()) {
+        // The fields as sent (clamped), so the console verifies what it reads.
+        const uint64_t mac = security::session_mac(key_, nonce_, clamp_counter_field(epoch_),
+                                                   clamp_counter_field(gate_.last_counter()));
+        m.mac[0] = static_cast<int32_t>(static_cast<uint32_t>(mac));
+        m.mac[1] = static_cast<int32_t>(static_cast<uint32_t>(mac >> 32));
+    }
+    tx.encode(m, frame);
+}
+
+void AuthService::make_errors(can::CanTransmitter& tx, can::CanFrame& frame, uint32_t now_us) const {
     const security::AuthCounts& c = gate_.counts();
     can::FirmwareAuthErrorsMsg a;
     a.state = state();
@@ -66,6 +89,8 @@ void AuthService::make_errors(can::CanTransmitter& tx, can::CanFrame& frame) con
     a.no_key = clamp_10(c.no_key);
     a.untagged = clamp_10(c.untagged);
     a.bad_tag = clamp_10(saturating_add(c.orphan_tag, c.malformed_tag));
+    a.alarm = gate_.alarm();
+    a.locked = gate_.locked(now_us);
     tx.encode(a, frame);
 }
 

@@ -4,7 +4,9 @@
 // above the last accepted) and are never decoded otherwise; each refusal is counted
 // (FirmwareAuthErrors). ESTOP passes without a tag. Until a key and an epoch are set every
 // authenticated command is refused (NoKey / NoEpoch). KeyProvision frames write the key
-// (key_provisioning.hpp's rule) and key the gate at once.
+// (key_provisioning.hpp's rule) and key the gate at once. An AuthChallenge's nonce makes the
+// next tick (and every status period after) send FirmwareAuthSession with its
+// FirmwareAuthSessionTag over that nonce (session_mac.hpp).
 #pragma once
 
 #include <cstdint>
@@ -26,7 +28,7 @@ public:
         Decode,    // decode `frame` as received (passed through, or ESTOP)
         Released,  // decode the released command in `released`
     };
-    Verdict filter(const can::CanFrame& frame, can::CanFrame& released);
+    Verdict filter(const can::CanFrame& frame, can::CanFrame& released, uint32_t now_us = 0);
 
     // The key and this boot's epoch (0 = no epoch: nothing is authenticated this boot).
     void set_key(const security::SipHashKey& key, uint32_t epoch);
@@ -39,10 +41,18 @@ public:
     can::AuthState state() const;
     const security::AuthCounts& counts() const { return gate_.counts(); }
     uint32_t epoch() const { return epoch_; }
-    // FirmwareAuthSession: what a console needs to sign for this boot.
+    // FirmwareAuthSession: what a console needs to sign for this boot; then its
+    // FirmwareAuthSessionTag over the latest challenge's nonce (all zero without a key).
     void make_session(can::CanTransmitter& tx, can::CanFrame& frame) const;
-    // FirmwareAuthErrors: the refusals by reason.
-    void make_errors(can::CanTransmitter& tx, can::CanFrame& frame) const;
+    void make_session_tag(can::CanTransmitter& tx, can::CanFrame& frame) const;
+    // True once after an AuthChallenge: answer it at the next tick.
+    bool take_session_due() {
+        const bool due = session_due_;
+        session_due_ = false;
+        return due;
+    }
+    // FirmwareAuthErrors: the refusals by reason, the latched alarm and the lockout at now_us.
+    void make_errors(can::CanTransmitter& tx, can::CanFrame& frame, uint32_t now_us) const;
 
 private:
     security::CommandAuthenticator gate_;
@@ -50,6 +60,9 @@ private:
     bool key_store_attached_ = false;
     bool key_loaded_ = false;  // set_key() was called (with or without an epoch)
     uint32_t epoch_ = 0;
+    security::SipHashKey key_{};
+    uint64_t nonce_ = 0;
+    bool session_due_ = false;
 };
 
 }  // namespace mht

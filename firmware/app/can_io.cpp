@@ -9,8 +9,8 @@ constexpr uint16_t kFirmwareNode = static_cast<uint16_t>(1u << static_cast<int>(
 
 // One tick's worst case fits, so the voltage frames (last) are never cut off: read-backs, the
 // ParamSaveResult, four status frames, three telemetry frames and a rate-command frame per leg,
-// a voltage frame per leg.
-static_assert(CanIo::kMaxPendingReadbacks + 1 + 4 + 3 + kLegCount + kLegCount <= CanIo::kMaxTxFrames,
+// a voltage frame per leg. Five status frames: status, rx errors, auth errors, session, its tag.
+static_assert(CanIo::kMaxPendingReadbacks + 1 + 5 + 3 + kLegCount + kLegCount <= CanIo::kMaxTxFrames,
               "make_frames() capacity");
 
 // params_'s scratch set is left unwritten on purpose (param_service.hpp).
@@ -19,7 +19,7 @@ CanIo::CanIo() : rx_(kFirmwareNode) {}
 
 can::RxStatus CanIo::receive(const can::CanFrame& frame, uint32_t now_us) {
     can::CanFrame released;
-    switch (auth_.filter(frame, released)) {
+    switch (auth_.filter(frame, released, now_us)) {
         case AuthService::Verdict::Consumed:
             return can::RxStatus::Accepted;
         case AuthService::Verdict::Released:
@@ -80,9 +80,11 @@ void CanIo::fill_inputs(StepInputs<Q16>& in, uint32_t now_us) {
     in.bus_off = bus_off_;
 }
 
-int CanIo::make_frames(const StepOutputs<Q16>& out, uint32_t loop_time_us, can::CanFrame* frames, int capacity) {
+int CanIo::make_frames(const StepOutputs<Q16>& out, uint32_t loop_time_us, can::CanFrame* frames, int capacity,
+                       uint32_t now_us) {
     const int n = params_.make_frames(tx_, frames, capacity);
-    const TransmitSchedule::StatusSources sources{rx_.errors(), auth_, bus_off_events_};
+    const TransmitSchedule::StatusSources sources{rx_.errors(), auth_, bus_off_events_, auth_.take_session_due(),
+                                                  now_us};
     return n + schedule_.make_frames(out, loop_time_us, sources, tx_, frames + n, capacity - n);
 }
 

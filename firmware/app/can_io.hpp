@@ -30,7 +30,7 @@ namespace mht {
 
 class CanIo {
 public:
-    static constexpr int kMaxTxFrames = 20;  // frames make_frames() can produce in one tick
+    static constexpr int kMaxTxFrames = 21;  // frames make_frames() can produce in one tick
     static constexpr int kMaxPendingReadbacks = ParamService::kMaxPendingReadbacks;
     static constexpr uint32_t kStatusPeriodTicks = TransmitSchedule::kStatusPeriodTicks;
     static constexpr uint32_t kTelemetryPeriodTicks = TransmitSchedule::kTelemetryPeriodTicks;
@@ -54,7 +54,8 @@ public:
     void fill_inputs(StepInputs<Q16>& in, uint32_t now_us);
 
     // This tick's frames, in send order: parameter answers, then the schedule's frames.
-    int make_frames(const StepOutputs<Q16>& out, uint32_t loop_time_us, can::CanFrame* frames, int capacity);
+    int make_frames(const StepOutputs<Q16>& out, uint32_t loop_time_us, can::CanFrame* frames, int capacity,
+                    uint32_t now_us = 0);
 
     void make_boot_status(can::CanFrame& frame) { schedule_.make_boot_status(tx_, frame); }
     bool take_tick_marker() { return sensors_.take_tick_marker(); }
@@ -81,7 +82,11 @@ public:
     can::AuthState auth_state() const { return auth_.state(); }
     const security::AuthCounts& auth_counts() const { return auth_.counts(); }
     uint32_t auth_epoch() const { return auth_.epoch(); }
-    void make_auth_session(can::CanFrame& frame) { auth_.make_session(tx_, frame); }
+    // FirmwareAuthSession and its FirmwareAuthSessionTag (two frames).
+    void make_auth_session(can::CanFrame* frames) {
+        auth_.make_session(tx_, frames[0]);
+        auth_.make_session_tag(tx_, frames[1]);
+    }
 
     // Parameters that survive power loss (param_service.hpp): loads the saved set into the
     // step before the first tick and takes its posture default.

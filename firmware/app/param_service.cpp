@@ -13,9 +13,15 @@ uint32_t clamp_counter_field(uint32_t v) { return v > 0x7FFFFFFFu ? 0x7FFFFFFFu 
 }  // namespace
 
 void ParamService::queue(const Request& r) {
-    const bool save = r.kind == Kind::Save || r.kind == Kind::Query;
-    if (save ? saves_ >= kMaxPendingSaves : reads_writes_ >= kMaxPendingReadbacks) return;  // the operator retries
-    ++(save ? saves_ : reads_writes_);
+    int& used = r.kind == Kind::Read ? reads_ : r.kind == Kind::Write ? writes_ : saves_;
+    const int limit = r.kind == Kind::Read ? kMaxPendingReads : r.kind == Kind::Write ? kMaxPendingWrites : kMaxPendingSaves;
+    // A read also needs its read-back's room (writes are applied without one).
+    const bool full = used >= limit || (r.kind == Kind::Read && reads_ + writes_ >= kMaxPendingReadbacks);
+    if (full) {  // the operator retries
+        if (r.kind == Kind::Read && reads_dropped_ < UINT32_MAX) ++reads_dropped_;
+        return;
+    }
+    ++used;
     queue_[queued_++] = r;
 }
 
@@ -33,7 +39,10 @@ void ParamService::serve(ControlStep<Q16>& step) {
 }
 
 void ParamService::read_or_write(const Request& r, ControlStep<Q16>& step) {
-    Readback& rb = readbacks_[readback_count_++];
+    // A write beyond the read-backs' room is applied all the same, unanswered (a console that
+    // waits for the answer reads the value back).
+    Readback spare;
+    Readback& rb = readback_count_ < kMaxPendingReadbacks ? readbacks_[readback_count_++] : spare;
     rb.param_id = r.id;
     rb.value = Q16{};
     const ParamField<Q16>* row = param_by_id<Q16>(r.id);
@@ -123,9 +132,11 @@ int ParamService::make_frames(can::CanTransmitter& tx, can::CanFrame* frames, in
         tx.encode(m, frames[n++]);
     }
     readback_count_ = 0;
-    reads_writes_ = 0;  // requests still queued (none between serve() and here) count on
-    for (int i = 0; i < queued_; ++i)
-        if (queue_[i].kind == Kind::Read || queue_[i].kind == Kind::Write) ++reads_writes_;
+    reads_ = writes_ = 0;  // requests still queued (none between serve() and here) count on
+    for (int i = 0; i < queued_; ++i) {
+        if (queue_[i].kind == Kind::Read) ++reads_;
+        if (queue_[i].kind == Kind::Write) ++writes_;
+    }
     if (result_pending_ && n < capacity) {
         can::ParamSaveResultMsg m;
         m.outcome = outcome_;

@@ -23,7 +23,13 @@ namespace mht {
 
 class ParamService {
 public:
-    static constexpr int kMaxPendingReadbacks = 4;  // per tick; more is a flood: dropped
+    static constexpr int kMaxPendingReadbacks = 4;  // per tick: reads and writes together
+    // A flood of unauthenticated ParamReads cannot push out an authenticated ParamWrite: writes
+    // have their own queue and are applied whatever the read-backs; reads are rate-limited to
+    // kMaxPendingReads per tick (200/s, far above what a console needs; more is dropped), so
+    // at least kMaxPendingReadbacks - kMaxPendingReads write read-backs always fit.
+    static constexpr int kMaxPendingWrites = 4;
+    static constexpr int kMaxPendingReads = 2;
     static constexpr int kMaxPendingSaves = 4;
 
     void on_read(uint8_t id) { queue(Request{Kind::Read, id, Q16{}}); }
@@ -46,6 +52,7 @@ public:
     uint32_t store_sequence() const { return sequence_; }
     bool unsaved() const { return unsaved_; }
     uint32_t saves_written() const { return saves_written_; }  // flash writes made
+    uint32_t reads_dropped() const { return reads_dropped_; }  // beyond kMaxPendingReads a tick
 
 private:
     enum class Kind : uint8_t { Read, Write, Save, Query };
@@ -64,9 +71,10 @@ private:
     void read_or_write(const Request& r, ControlStep<Q16>& step);
     void save(bool query, const ControlStep<Q16>& step);
 
-    Request queue_[kMaxPendingReadbacks + kMaxPendingSaves]{};
+    Request queue_[kMaxPendingReads + kMaxPendingWrites + kMaxPendingSaves]{};
     int queued_ = 0;
-    int reads_writes_ = 0;  // queued or answered, not yet sent: the flood limit
+    int reads_ = 0;   // queued or answered, not yet sent: the flood limits
+    int writes_ = 0;
     int saves_ = 0;
     Readback readbacks_[kMaxPendingReadbacks]{};
     int readback_count_ = 0;
@@ -87,6 +95,7 @@ private:
     bool unsaved_ = false;
     uint32_t saves_written_ = 0;
     bool result_pending_ = false;
+    uint32_t reads_dropped_ = 0;
     can::ParamSaveOutcome outcome_ = can::ParamSaveOutcome::Report;
 };
 

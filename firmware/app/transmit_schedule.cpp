@@ -26,8 +26,9 @@ int TransmitSchedule::make_frames(const StepOutputs<Q16>& out, uint32_t loop_tim
         tx.encode(m, frames[n++]);
     }
     if (status_due && room()) tx.encode(s.rx_errors.report(), frames[n++]);
-    if (status_due && room()) s.auth.make_errors(tx, frames[n++]);
-    if (status_due && room()) s.auth.make_session(tx, frames[n++]);
+    if (status_due && room()) s.auth.make_errors(tx, frames[n++], s.now_us);
+    if ((status_due || s.session_due) && room()) s.auth.make_session(tx, frames[n++]);
+    if ((status_due || s.session_due) && room()) s.auth.make_session_tag(tx, frames[n++]);
     if (telemetry_due) {
         const Telemetry<Q16>& t = out.telemetry;
         can::TelemetryFollowMsg f;

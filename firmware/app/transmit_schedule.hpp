@@ -27,6 +27,8 @@ public:
         const can::RxErrorCounters& rx_errors;
         const AuthService& auth;
         uint32_t bus_off_events;
+        bool session_due;  // an AuthChallenge came: the session and its tag this tick
+        uint32_t now_us;   // for FirmwareAuthErrors.locked
     };
 
     void set_report_every_tick(bool on) { report_every_tick_ = on; }

@@ -50,20 +50,23 @@ enum class Kind : uint8_t {
     ParamSave = 14,
     ParamSaveResult = 15,
     AuthTag = 16,
-    KeyProvision = 17,
-    FirmwareStatus = 18,
-    FirmwareRxErrors = 19,
-    FirmwareAuthErrors = 20,
-    FirmwareAuthSession = 21,
-    TelemetryFollow = 22,
-    TelemetryMotion = 23,
-    TelemetryPosture = 24,
-    TelemetryRateCmd = 25,
+    AuthTagExt = 17,
+    AuthChallenge = 18,
+    KeyProvision = 19,
+    FirmwareStatus = 20,
+    FirmwareRxErrors = 21,
+    FirmwareAuthErrors = 22,
+    FirmwareAuthSession = 23,
+    FirmwareAuthSessionTag = 24,
+    TelemetryFollow = 25,
+    TelemetryMotion = 26,
+    TelemetryPosture = 27,
+    TelemetryRateCmd = 28,
 };
-inline constexpr int kKindCount = 26;
-inline constexpr int kMessageCount = 38;
-inline constexpr int kSignalCount = 92;
-inline constexpr int kMaxSignalsPerMessage = 8;
+inline constexpr int kKindCount = 29;
+inline constexpr int kMessageCount = 41;
+inline constexpr int kSignalCount = 102;
+inline constexpr int kMaxSignalsPerMessage = 9;
 
 // CAN IDs by frame name.
 namespace can_id {
@@ -93,11 +96,14 @@ inline constexpr uint16_t ParamReadback = 0x322;
 inline constexpr uint16_t ParamSave = 0x323;
 inline constexpr uint16_t ParamSaveResult = 0x324;
 inline constexpr uint16_t AuthTag = 0x3F0;
+inline constexpr uint16_t AuthTagExt = 0x3F1;
+inline constexpr uint16_t AuthChallenge = 0x3F2;
 inline constexpr uint16_t KeyProvision = 0x3F8;
 inline constexpr uint16_t FirmwareStatus = 0x400;
 inline constexpr uint16_t FirmwareRxErrors = 0x401;
 inline constexpr uint16_t FirmwareAuthErrors = 0x402;
 inline constexpr uint16_t FirmwareAuthSession = 0x403;
+inline constexpr uint16_t FirmwareAuthSessionTag = 0x404;
 inline constexpr uint16_t TelemetryFollow = 0x410;
 inline constexpr uint16_t TelemetryMotion = 0x411;
 inline constexpr uint16_t TelemetryPosture = 0x412;
@@ -155,8 +161,14 @@ inline constexpr SignalSpec kSignals[kSignalCount] = {
     {"store", "1", 16, 4, false, SignalType::Enum, 0, 4, 0, 0, 0, 0, 0},
     {"unsaved", "1", 20, 1, false, SignalType::Bool, 0, 1, 0, 0, 0, 0, 0},
     {"sequence", "1", 32, 31, false, SignalType::Integer, 0, 2147483647, 0, 0, 0, 0, 0},
-    {"counter", "1", 0, 32, false, SignalType::Integer, 0, 2147483647, 0, 0, 0, 0, 0},
+    {"command_id", "1", 0, 11, false, SignalType::Integer, 0, 2047, 0, 0, 0, 0, 0},
+    {"counter", "1", 16, 16, false, SignalType::Integer, 0, 65535, 0, 0, 0, 0, 0},
     {"mac", "1", 32, 32, true, SignalType::Integer, -2147483647 - 1, 2147483647, 0, 0, 0, 0, 0},
+    {"command_id", "1", 0, 11, false, SignalType::Integer, 0, 2047, 0, 0, 0, 0, 0},
+    {"counter", "1", 16, 16, false, SignalType::Integer, 0, 65535, 0, 0, 0, 0, 0},
+    {"mac_high", "1", 32, 32, true, SignalType::Integer, -2147483647 - 1, 2147483647, 0, 0, 0, 0, 0},
+    {"nonce_lo", "1", 0, 32, true, SignalType::Integer, -2147483647 - 1, 2147483647, 0, 0, 0, 0, 0},
+    {"nonce_hi", "1", 32, 32, true, SignalType::Integer, -2147483647 - 1, 2147483647, 0, 0, 0, 0, 0},
     {"part", "1", 0, 8, false, SignalType::Integer, 0, 2, 0, 0, 0, 0, 0},
     {"payload_b1", "1", 8, 8, false, SignalType::Integer, 0, 255, 0, 0, 0, 0, 0},
     {"payload_b2", "1", 16, 8, false, SignalType::Integer, 0, 255, 0, 0, 0, 0, 0},
@@ -184,8 +196,12 @@ inline constexpr SignalSpec kSignals[kSignalCount] = {
     {"no_key", "1", 32, 10, false, SignalType::Integer, 0, 1023, 0, 0, 0, 0, 0},
     {"untagged", "1", 42, 10, false, SignalType::Integer, 0, 1023, 0, 0, 0, 0, 0},
     {"bad_tag", "1", 52, 10, false, SignalType::Integer, 0, 1023, 0, 0, 0, 0, 0},
+    {"alarm", "1", 62, 1, false, SignalType::Bool, 0, 1, 0, 0, 0, 0, 0},
+    {"locked", "1", 63, 1, false, SignalType::Bool, 0, 1, 0, 0, 0, 0, 0},
     {"epoch", "1", 0, 32, false, SignalType::Integer, 0, 2147483647, 0, 0, 0, 0, 0},
     {"last_counter", "1", 32, 32, false, SignalType::Integer, 0, 2147483647, 0, 0, 0, 0, 0},
+    {"mac_lo", "1", 0, 32, true, SignalType::Integer, -2147483647 - 1, 2147483647, 0, 0, 0, 0, 0},
+    {"mac_hi", "1", 32, 32, true, SignalType::Integer, -2147483647 - 1, 2147483647, 0, 0, 0, 0, 0},
     {"e_x", "m", 0, 16, true, SignalType::Q16, -32768, 32767, 549755814, 23, 1048576000, 36, 0},
     {"e_y", "m", 16, 16, true, SignalType::Q16, -32768, 32767, 549755814, 23, 1048576000, 36, 0},
     {"v_cmd", "m/s", 32, 16, true, SignalType::Q16, -32768, 32767, 549755814, 23, 1048576000, 36, 0},
@@ -232,24 +248,27 @@ inline constexpr MessageSpec kMessages[kMessageCount] = {
     {"ParamReadback", 0x322, 7, true, false, false, 0, 13, 0, MessageClass::Operator, 0, 0x0080, 37, 3},
     {"ParamSave", 0x323, 2, true, false, true, 0, 14, 0, MessageClass::Operator, 7, 0x0001, 40, 1},
     {"ParamSaveResult", 0x324, 8, true, false, false, 0, 15, 0, MessageClass::Operator, 0, 0x0080, 41, 4},
-    {"AuthTag", 0x3F0, 8, false, false, false, 0, 16, 0, MessageClass::Operator, 7, 0x0001, 45, 2},
-    {"KeyProvision", 0x3F8, 8, false, false, false, 0, 17, 0, MessageClass::Operator, 7, 0x0001, 47, 8},
-    {"FirmwareStatus", 0x400, 8, false, false, false, 100, 18, 0, MessageClass::Report, 0, 0x0080, 55, 6},
-    {"FirmwareRxErrors", 0x401, 8, false, false, false, 100, 19, 0, MessageClass::Report, 0, 0x0080, 61, 6},
-    {"FirmwareAuthErrors", 0x402, 8, false, false, false, 100, 20, 0, MessageClass::Report, 0, 0x0080, 67, 7},
-    {"FirmwareAuthSession", 0x403, 8, false, false, false, 100, 21, 0, MessageClass::Report, 0, 0x0080, 74, 2},
-    {"TelemetryFollow", 0x410, 8, false, false, false, 20, 22, 0, MessageClass::Report, 0, 0x0080, 76, 4},
-    {"TelemetryMotion", 0x411, 8, false, false, false, 20, 23, 0, MessageClass::Report, 0, 0x0080, 80, 4},
-    {"TelemetryPosture", 0x412, 8, false, false, false, 20, 24, 0, MessageClass::Report, 0, 0x0080, 84, 5},
-    {"TelemetryRateCmd_FL", 0x413, 6, false, false, false, 20, 25, 0, MessageClass::Report, 0, 0x0080, 89, 3},
-    {"TelemetryRateCmd_FR", 0x414, 6, false, false, false, 20, 25, 1, MessageClass::Report, 0, 0x0080, 89, 3},
-    {"TelemetryRateCmd_RL", 0x415, 6, false, false, false, 20, 25, 2, MessageClass::Report, 0, 0x0080, 89, 3},
-    {"TelemetryRateCmd_RR", 0x416, 6, false, false, false, 20, 25, 3, MessageClass::Report, 0, 0x0080, 89, 3},
+    {"AuthTag", 0x3F0, 8, false, false, false, 0, 16, 0, MessageClass::Operator, 7, 0x0001, 45, 3},
+    {"AuthTagExt", 0x3F1, 8, false, false, false, 0, 17, 0, MessageClass::Operator, 7, 0x0001, 48, 3},
+    {"AuthChallenge", 0x3F2, 8, false, false, false, 0, 18, 0, MessageClass::Operator, 7, 0x0001, 51, 2},
+    {"KeyProvision", 0x3F8, 8, false, false, false, 0, 19, 0, MessageClass::Operator, 7, 0x0001, 53, 8},
+    {"FirmwareStatus", 0x400, 8, false, false, false, 100, 20, 0, MessageClass::Report, 0, 0x0080, 61, 6},
+    {"FirmwareRxErrors", 0x401, 8, false, false, false, 100, 21, 0, MessageClass::Report, 0, 0x0080, 67, 6},
+    {"FirmwareAuthErrors", 0x402, 8, false, false, false, 100, 22, 0, MessageClass::Report, 0, 0x0080, 73, 9},
+    {"FirmwareAuthSession", 0x403, 8, false, false, false, 100, 23, 0, MessageClass::Report, 0, 0x0080, 82, 2},
+    {"FirmwareAuthSessionTag", 0x404, 8, false, false, false, 100, 24, 0, MessageClass::Report, 0, 0x0080, 84, 2},
+    {"TelemetryFollow", 0x410, 8, false, false, false, 20, 25, 0, MessageClass::Report, 0, 0x0080, 86, 4},
+    {"TelemetryMotion", 0x411, 8, false, false, false, 20, 26, 0, MessageClass::Report, 0, 0x0080, 90, 4},
+    {"TelemetryPosture", 0x412, 8, false, false, false, 20, 27, 0, MessageClass::Report, 0, 0x0080, 94, 5},
+    {"TelemetryRateCmd_FL", 0x413, 6, false, false, false, 20, 28, 0, MessageClass::Report, 0, 0x0080, 99, 3},
+    {"TelemetryRateCmd_FR", 0x414, 6, false, false, false, 20, 28, 1, MessageClass::Report, 0, 0x0080, 99, 3},
+    {"TelemetryRateCmd_RL", 0x415, 6, false, false, false, 20, 28, 2, MessageClass::Report, 0, 0x0080, 99, 3},
+    {"TelemetryRateCmd_RR", 0x416, 6, false, false, false, 20, 28, 3, MessageClass::Report, 0, 0x0080, 99, 3},
 };
 
 // Index in kMessages of each kind's first instance, and its number of instances.
-inline constexpr uint8_t kKindFirstMessage[kKindCount] = {0, 1, 5, 9, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34};
-inline constexpr uint8_t kKindInstanceCount[kKindCount] = {1, 4, 4, 4, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 4};
+inline constexpr uint8_t kKindFirstMessage[kKindCount] = {0, 1, 5, 9, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37};
+inline constexpr uint8_t kKindInstanceCount[kKindCount] = {1, 4, 4, 4, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 4};
 
 static_assert(static_cast<int>(::mht::ModeRequest::Idle) == 1, "catalogue enum ModeRequest differs from the C++ enum");
 static_assert(static_cast<int>(::mht::ModeRequest::Posture) == 2, "catalogue enum ModeRequest differs from the C++ enum");
@@ -627,22 +646,63 @@ constexpr void unpack(const SignalValues& v, ParamSaveResultMsg& m) {
     m.sequence = static_cast<uint32_t>(v.value[3]);
 }
 
-// AuthTag: Follows every authenticated command (ModeRequest, OperatorHeartbeat, FormationSetpoint, PostureSetpoint, ParamWrite, ParamSave): its freshness counter and truncated SipHash-2-4 MAC. Sent once per command, so its rate is theirs (~30/s).
+// AuthTag: Follows every authenticated command (ModeRequest, OperatorHeartbeat, FormationSetpoint, PostureSetpoint, ParamWrite, ParamSave) within 5 ms: the command's CAN ID, its freshness counter (low 16 bits) and MAC bits 0..31 of SipHash-2-4. Sent once per command, so its rate is theirs (~30/s).
 struct AuthTagMsg {
-    uint32_t counter{};  // 1, freshness counter: above the last one the firmware accepted this boot (FirmwareAuthSession.last_counter), at most 10000 more
-    int32_t mac{};  // 1, low 32 bits of SipHash-2-4(key, 'M', epoch, ID, DLC, data, counter): a bit pattern, read it as u32
+    uint16_t command_id{};  // 1, CAN ID of the command this tag authenticates
+    uint16_t counter{};  // 1, low 16 bits of the freshness counter: above the last one the firmware accepted this boot (FirmwareAuthSession.last_counter), at most 10000 more
+    int32_t mac{};  // 1, bits 0..31 of SipHash-2-4(key, 'M', epoch, ID, DLC, data, counter): a bit pattern, read it as u32
 };
 template <>
 struct KindOf<AuthTagMsg> {
     static constexpr Kind value = Kind::AuthTag;
 };
 constexpr void pack(const AuthTagMsg& m, SignalValues& v) {
-    v.value[0] = static_cast<int32_t>(m.counter);
-    v.value[1] = static_cast<int32_t>(m.mac);
+    v.value[0] = static_cast<int32_t>(m.command_id);
+    v.value[1] = static_cast<int32_t>(m.counter);
+    v.value[2] = static_cast<int32_t>(m.mac);
 }
 constexpr void unpack(const SignalValues& v, AuthTagMsg& m) {
-    m.counter = static_cast<uint32_t>(v.value[0]);
-    m.mac = static_cast<int32_t>(v.value[1]);
+    m.command_id = static_cast<uint16_t>(v.value[0]);
+    m.counter = static_cast<uint16_t>(v.value[1]);
+    m.mac = static_cast<int32_t>(v.value[2]);
+}
+
+// AuthTagExt: Second half of a 64-bit MAC, right after the AuthTag of a ParamWrite or ParamSave (the commands that change what survives a reboot).
+struct AuthTagExtMsg {
+    uint16_t command_id{};  // 1, CAN ID of the command, as in its AuthTag
+    uint16_t counter{};  // 1, as in its AuthTag
+    int32_t mac_high{};  // 1, bits 32..63 of the same SipHash-2-4: a bit pattern, read it as u32
+};
+template <>
+struct KindOf<AuthTagExtMsg> {
+    static constexpr Kind value = Kind::AuthTagExt;
+};
+constexpr void pack(const AuthTagExtMsg& m, SignalValues& v) {
+    v.value[0] = static_cast<int32_t>(m.command_id);
+    v.value[1] = static_cast<int32_t>(m.counter);
+    v.value[2] = static_cast<int32_t>(m.mac_high);
+}
+constexpr void unpack(const SignalValues& v, AuthTagExtMsg& m) {
+    m.command_id = static_cast<uint16_t>(v.value[0]);
+    m.counter = static_cast<uint16_t>(v.value[1]);
+    m.mac_high = static_cast<int32_t>(v.value[2]);
+}
+
+// AuthChallenge: A console's fresh random nonce: the firmware answers with FirmwareAuthSession and FirmwareAuthSessionTag computed over it, at the next tick and every 100 ms after.
+struct AuthChallengeMsg {
+    int32_t nonce[2]{};  // 1, nonce bits 0..31 and 32..63 (bit patterns) [lo, hi]
+};
+template <>
+struct KindOf<AuthChallengeMsg> {
+    static constexpr Kind value = Kind::AuthChallenge;
+};
+constexpr void pack(const AuthChallengeMsg& m, SignalValues& v) {
+    v.value[0] = static_cast<int32_t>(m.nonce[0]);
+    v.value[1] = static_cast<int32_t>(m.nonce[1]);
+}
+constexpr void unpack(const SignalValues& v, AuthChallengeMsg& m) {
+    m.nonce[0] = static_cast<int32_t>(v.value[0]);
+    m.nonce[1] = static_cast<int32_t>(v.value[1]);
 }
 
 // KeyProvision: Provisioning: the 16-byte command key in three parts (0, 1, 2), part 2 ending with the key's fingerprint. Written only on a robot without a key or with its PROVISION strap set at reset.
@@ -742,8 +802,10 @@ struct FirmwareAuthErrorsMsg {
     uint16_t replayed{};  // 1, right MAC, counter not above the last accepted
     uint16_t stale{};  // 1, right MAC, counter more than 10000 above the last accepted
     uint16_t no_key{};  // 1, tagged command while unprovisioned
-    uint16_t untagged{};  // 1, command replaced by the next before its tag came
-    uint16_t bad_tag{};  // 1, tag with no command held, or DLC not 8
+    uint16_t untagged{};  // 1, command whose tag did not come within 5 ms (or pushed out of the four held slots)
+    uint16_t bad_tag{};  // 1, tag with no command held (or held longer than 5 ms), naming another ID, or DLC not 8
+    bool alarm{};  // 1, security event: a tag lockout happened since boot (latched)
+    bool locked{};  // 1, tags refused now: 8 forged tags within 1 s lock them out for 1 s
 };
 template <>
 struct KindOf<FirmwareAuthErrorsMsg> {
@@ -757,6 +819,8 @@ constexpr void pack(const FirmwareAuthErrorsMsg& m, SignalValues& v) {
     v.value[4] = static_cast<int32_t>(m.no_key);
     v.value[5] = static_cast<int32_t>(m.untagged);
     v.value[6] = static_cast<int32_t>(m.bad_tag);
+    v.value[7] = m.alarm ? 1 : 0;
+    v.value[8] = m.locked ? 1 : 0;
 }
 constexpr void unpack(const SignalValues& v, FirmwareAuthErrorsMsg& m) {
     m.state = static_cast<AuthState>(v.value[0]);
@@ -766,9 +830,11 @@ constexpr void unpack(const SignalValues& v, FirmwareAuthErrorsMsg& m) {
     m.no_key = static_cast<uint16_t>(v.value[4]);
     m.untagged = static_cast<uint16_t>(v.value[5]);
     m.bad_tag = static_cast<uint16_t>(v.value[6]);
+    m.alarm = v.value[7] != 0;
+    m.locked = v.value[8] != 0;
 }
 
-// FirmwareAuthSession: What a console needs to sign: this boot's epoch and the last accepted counter (a console starts, or resynchronises, at last_counter + 1).
+// FirmwareAuthSession: What a console needs to sign: this boot's epoch and the last accepted counter (a console starts, or resynchronises, at last_counter + 1). Trusted only with the FirmwareAuthSessionTag that follows it. Also sent at the next tick after an AuthChallenge.
 struct FirmwareAuthSessionMsg {
     uint32_t epoch{};  // 1, boot epoch the MACs cover (new every boot; 0 = none)
     uint32_t last_counter{};  // 1, counter of the last command accepted this boot (0 = none yet)
@@ -784,6 +850,23 @@ constexpr void pack(const FirmwareAuthSessionMsg& m, SignalValues& v) {
 constexpr void unpack(const SignalValues& v, FirmwareAuthSessionMsg& m) {
     m.epoch = static_cast<uint32_t>(v.value[0]);
     m.last_counter = static_cast<uint32_t>(v.value[1]);
+}
+
+// FirmwareAuthSessionTag: Authenticates the FirmwareAuthSession before it: SipHash-2-4(key, 'S', nonce u64, epoch u32, last_counter u32), nonce = the latest AuthChallenge (0 = none yet). 0 without a key.
+struct FirmwareAuthSessionTagMsg {
+    int32_t mac[2]{};  // 1, MAC bits 0..31 and 32..63 (bit patterns) [lo, hi]
+};
+template <>
+struct KindOf<FirmwareAuthSessionTagMsg> {
+    static constexpr Kind value = Kind::FirmwareAuthSessionTag;
+};
+constexpr void pack(const FirmwareAuthSessionTagMsg& m, SignalValues& v) {
+    v.value[0] = static_cast<int32_t>(m.mac[0]);
+    v.value[1] = static_cast<int32_t>(m.mac[1]);
+}
+constexpr void unpack(const SignalValues& v, FirmwareAuthSessionTagMsg& m) {
+    m.mac[0] = static_cast<int32_t>(v.value[0]);
+    m.mac[1] = static_cast<int32_t>(v.value[1]);
 }
 
 // TelemetryFollow: Leader-follower errors and commands.
@@ -878,7 +961,7 @@ constexpr void unpack(const SignalValues& v, TelemetryRateCmdMsg& m) {
 }
 
 // X-macro over every message struct, for code that must handle each kind.
-#define MHT_CAN_FOR_EACH_MSG(X) X(EstopMsg) X(JointVoltageCmdMsg) X(JointAnglesMsg) X(JointRatesMsg) X(ImuGyroMsg) X(ImuAccelMsg) X(LeaderMeasurementMsg) X(ModeRequestMsg) X(OperatorHeartbeatMsg) X(FormationSetpointMsg) X(PostureSetpointMsg) X(ParamWriteMsg) X(ParamReadMsg) X(ParamReadbackMsg) X(ParamSaveMsg) X(ParamSaveResultMsg) X(AuthTagMsg) X(KeyProvisionMsg) X(FirmwareStatusMsg) X(FirmwareRxErrorsMsg) X(FirmwareAuthErrorsMsg) X(FirmwareAuthSessionMsg) X(TelemetryFollowMsg) X(TelemetryMotionMsg) X(TelemetryPostureMsg) X(TelemetryRateCmdMsg)
+#define MHT_CAN_FOR_EACH_MSG(X) X(EstopMsg) X(JointVoltageCmdMsg) X(JointAnglesMsg) X(JointRatesMsg) X(ImuGyroMsg) X(ImuAccelMsg) X(LeaderMeasurementMsg) X(ModeRequestMsg) X(OperatorHeartbeatMsg) X(FormationSetpointMsg) X(PostureSetpointMsg) X(ParamWriteMsg) X(ParamReadMsg) X(ParamReadbackMsg) X(ParamSaveMsg) X(ParamSaveResultMsg) X(AuthTagMsg) X(AuthTagExtMsg) X(AuthChallengeMsg) X(KeyProvisionMsg) X(FirmwareStatusMsg) X(FirmwareRxErrorsMsg) X(FirmwareAuthErrorsMsg) X(FirmwareAuthSessionMsg) X(FirmwareAuthSessionTagMsg) X(TelemetryFollowMsg) X(TelemetryMotionMsg) X(TelemetryPostureMsg) X(TelemetryRateCmdMsg)
 
 }  // namespace mht::can
 // clang-format on

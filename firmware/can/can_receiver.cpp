@@ -24,6 +24,12 @@ RxResult CanReceiver::decode(const CanFrame& frame, uint32_t now_us) {
     if (frame.dlc != spec.dlc) return reject(r, RxStatus::BadLength);
     if (spec.e2e) {
         if (frame.data[kE2ECrcByte] != e2e_crc(frame)) return reject(r, RxStatus::BadCrc);
+        // ESTOP: a valid CRC is enough. It latches, so a repeat or replay changes nothing, and
+        // no counter (an attacker's +2 frame after each genuine one) can make it be refused.
+        if (r.kind == Kind::Estop) {
+            r.status = RxStatus::Accepted;
+            return r;
+        }
         // Measurements: a lost frame is superseded by the next (e2e.hpp); commands: strict.
         const bool measurement = r.kind == Kind::JointAngles || r.kind == Kind::JointRates ||
                                  r.kind == Kind::ImuGyro || r.kind == Kind::ImuAccel ||

@@ -7,6 +7,8 @@
 //
 // Checks, in order (the first failure names the rejection and is counted): ID known and
 // addressed to this node, DLC, E2E CRC, E2E alive counter, every signal inside [min, max].
+// ESTOP is accepted on its CRC alone (no counter check): it latches, so a replay is harmless,
+// and a counter rule would let anyone with a valid-CRC frame make the next genuine one fail.
 // A rejected frame yields nothing to read, so it cannot be acted on.
 #pragma once
 

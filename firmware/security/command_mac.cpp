@@ -8,7 +8,7 @@ void put_u32(uint8_t* p, uint32_t v) {
 }
 }  // namespace
 
-uint32_t command_mac(const SipHashKey& key, const CommandMacInput& in) {
+uint64_t command_mac64(const SipHashKey& key, const CommandMacInput& in) {
     // 1 + 4 + 2 + 1 + 8 + 4 = 20 bytes at most: on the stack, no allocation.
     uint8_t msg[1 + 4 + 2 + 1 + kMaxCommandBytes + 4];
     const uint32_t dlc = in.dlc > kMaxCommandBytes ? kMaxCommandBytes : uint32_t{in.dlc};
@@ -20,7 +20,7 @@ uint32_t command_mac(const SipHashKey& key, const CommandMacInput& in) {
     constexpr uint32_t kDataOffset = 8;
     for (uint32_t i = 0; i < dlc; ++i) msg[kDataOffset + i] = in.data[i];
     put_u32(&msg[kDataOffset + dlc], in.counter);
-    return static_cast<uint32_t>(siphash24(key, msg, kDataOffset + dlc + 4));
+    return siphash24(key, msg, kDataOffset + dlc + 4);
 }
 
 }  // namespace mht::security

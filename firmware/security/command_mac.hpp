@@ -31,10 +31,16 @@ struct CommandMacInput {
     uint32_t counter = 0;
 };
 
-// The truncated MAC; a DLC above 8 is clamped (the caller rejects such frames first).
-uint32_t command_mac(const SipHashKey& key, const CommandMacInput& in);
+// The full 64-bit SipHash-2-4 output; a DLC above 8 is clamped (the caller rejects such
+// frames first). ParamWrite and ParamSave carry all of it (command_auth.hpp).
+uint64_t command_mac64(const SipHashKey& key, const CommandMacInput& in);
+// The truncated MAC: its low 32 bits.
+inline uint32_t command_mac(const SipHashKey& key, const CommandMacInput& in) {
+    return static_cast<uint32_t>(command_mac64(key, in));
+}
 
 // Constant-time equality of two tags (no early exit that would time-leak matching bytes).
 constexpr bool tags_equal(uint32_t a, uint32_t b) { return (a ^ b) == 0u; }
+constexpr bool tags_equal64(uint64_t a, uint64_t b) { return (a ^ b) == 0u; }
 
 }  // namespace mht::security

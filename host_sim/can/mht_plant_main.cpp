@@ -123,7 +123,15 @@ int run(cli::FrontDoor& door, const Options& o) {
     {  // the firmware announces itself with a status frame when it starts, then says which boot
        // epoch to sign for (real time: its periodic reports)
         const auto give_up = start + std::chrono::duration<double>(o.firmware_timeout_s);
+        auto next_challenge = start;
         while ((lockstep && !node.firmware_seen()) || !node.auth_session_known()) {
+            // Real time: the firmware answers at its next tick. Lockstep: its boot
+            // announcement (nonce 0) is the session; a challenge waits for the first tick.
+            can::CanFrame challenge;
+            if (!lockstep && Clock::now() >= next_challenge && node.auth_challenge(challenge)) {
+                bus->send(challenge);
+                next_challenge = Clock::now() + std::chrono::milliseconds(200);
+            }
             if (Clock::now() > give_up) {
                 std::cerr << "mht_plant: no firmware status and FirmwareAuthSession on " << o.can << " within "
                           << o.firmware_timeout_s << " s\n";

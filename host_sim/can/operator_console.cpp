@@ -6,6 +6,8 @@ namespace mht::hostcan {
 
 namespace {
 constexpr auto kHeartbeatPeriod = std::chrono::milliseconds(100);
+// A challenge unanswered (lost, or another console's came in the same tick) is repeated.
+constexpr auto kChallengeRetry = std::chrono::milliseconds(200);
 // FirmwareAuthSession comes every 100 ms: a few periods on a loaded machine.
 constexpr int kSessionTimeoutMs = 1500;
 }
@@ -18,12 +20,23 @@ can::RxResult OperatorConsole::decode(const can::CanFrame& f) {
     const can::RxResult r = rx_.decode(f, static_cast<uint32_t>(us));
     can::FirmwareAuthSessionMsg m;
     if (r.read(m)) signer_.on_session(m.epoch, m.last_counter);
+    can::FirmwareAuthSessionTagMsg t;
+    if (r.read(t))
+        signer_.on_session_tag((uint64_t{static_cast<uint32_t>(t.mac[1])} << 32) | static_cast<uint32_t>(t.mac[0]));
     return r;
+}
+
+void OperatorConsole::challenge_if_due() {
+    const auto now = Clock::now();
+    if (!signer_.wants_challenge() || now < next_challenge_) return;
+    bus_.send(signer_.challenge());
+    next_challenge_ = now + kChallengeRetry;
 }
 
 bool OperatorConsole::sync_session(int timeout_ms) {
     const auto end = Clock::now() + std::chrono::milliseconds(timeout_ms);
     while (!signer_.ready() && Clock::now() < end && !stop_) {
+        challenge_if_due();
         can::CanFrame f;
         if (bus_.receive(f, 10)) decode(f);
     }
@@ -34,9 +47,12 @@ bool OperatorConsole::send_frame(const can::CanFrame& f) {
     const int i = can::find_message(f.id);
     if (i < 0 || !can::kMessages[i].authenticated) return bus_.send(f);
     if (!sync_session(kSessionTimeoutMs)) return false;
-    // The pair back to back: the firmware holds the command until this tag.
-    const bool sent = bus_.send(f);
-    return bus_.send(signer_.tag(f)) && sent;
+    // Back to back: the firmware holds the command until its tag (5 ms at most).
+    can::CanFrame tags[2];
+    const int n = signer_.tags(f, tags);
+    bool sent = bus_.send(f);
+    for (int k = 0; k < n; ++k) sent = bus_.send(tags[k]) && sent;
+    return sent;
 }
 
 void OperatorConsole::heartbeat_if_due() {
@@ -51,6 +67,7 @@ bool OperatorConsole::pump(int timeout_ms, const std::function<bool(const can::R
     const auto end = Clock::now() + std::chrono::milliseconds(timeout_ms < 0 ? 0 : timeout_ms);
     for (;;) {
         heartbeat_if_due();
+        challenge_if_due();
         if (stop_) return false;
         const auto now = Clock::now();
         if (timeout_ms >= 0 && now >= end) return false;

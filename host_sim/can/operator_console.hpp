@@ -11,8 +11,10 @@
 // Authenticated commands (the catalogue's `authenticated` messages: mode requests, the
 // heartbeat, setpoints, parameter writes) are each followed by their AuthTag, signed with the
 // robot's key (CommandSigner) for the boot epoch and counter the firmware reports in
-// FirmwareAuthSession: the console waits for that frame before its first such command (and
-// sends no heartbeat until it has it), and follows it while it runs.
+// FirmwareAuthSession, trusted only when its FirmwareAuthSessionTag verifies over this
+// console's AuthChallenge nonce: the console challenges and waits for that answer before its
+// first such command (and sends no heartbeat until it has it), and challenges again when a
+// session names another epoch (a reboot).
 #pragma once
 
 #include <chrono>
@@ -58,6 +60,7 @@ public:
 
 private:
     void heartbeat_if_due();
+    void challenge_if_due();
     can::RxResult decode(const can::CanFrame& f);
 
     CanBus& bus_;
@@ -65,6 +68,7 @@ private:
     can::CanReceiver rx_;
     CommandSigner signer_;
     Clock::time_point next_heartbeat_;
+    Clock::time_point next_challenge_{};
     static inline volatile bool stop_ = false;
 };
 

@@ -23,12 +23,13 @@ PlantNode::PlantNode(int heartbeat_ticks) : heartbeat_ticks_(std::max(1, heartbe
 int PlantNode::sensor_frames(const StepInputs<Q16>& in, int64_t tick, bool operator_alive, can::CanFrame* out) {
     // The operator's frames go first (lockstep: they belong to this tick) or, in real time,
     // last: a request must not reach the firmware in a tick before the sensors it relies on.
-    can::CanFrame ops[8];  // up to four commands, each with its AuthTag
+    can::CanFrame ops[10];  // up to four commands, each with its AuthTag (ParamWrite: two)
     int n_ops = 0;
     auto sign = [&] {
         if (!signer_.ready()) return;
-        ops[n_ops] = signer_.tag(ops[n_ops - 1]);
-        ++n_ops;
+        can::CanFrame tags[2];
+        const int n = signer_.tags(ops[n_ops - 1], tags);
+        for (int i = 0; i < n; ++i) ops[n_ops++] = tags[i];
     };
     const OperatorCommands<Q16>& c = in.command;
     if (operator_alive && param_queue_sent_ < param_queue_size_) {
@@ -144,6 +145,13 @@ void PlantNode::receive(const can::CanFrame& frame, uint32_t now_us) {
             can::FirmwareAuthSessionMsg m;
             r.read(m);
             signer_.on_session(m.epoch, m.last_counter);
+            break;
+        }
+        case can::Kind::FirmwareAuthSessionTag: {
+            can::FirmwareAuthSessionTagMsg m;
+            r.read(m);
+            signer_.on_session_tag((uint64_t{static_cast<uint32_t>(m.mac[1])} << 32) |
+                                   static_cast<uint32_t>(m.mac[0]));
             break;
         }
         case can::Kind::TelemetryFollow: {

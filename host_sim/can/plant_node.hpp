@@ -37,11 +37,20 @@ public:
 
     // The simulated operator signs its commands (each followed by its AuthTag) with this key
     // (default: the development key) for the firmware's boot epoch, which it learns from the
-    // firmware's FirmwareAuthSession frames or from set_auth_session() (in-process run).
+    // firmware's authenticated FirmwareAuthSession (its boot announcement or the answer to
+    // auth_challenge(); CommandSigner) or from set_auth_session() (in-process run).
     // Until it knows the epoch its commands go out untagged (the firmware refuses them).
-    void set_command_key(const security::SipHashKey& key) { signer_ = CommandSigner(key); }
-    void set_auth_session(uint32_t epoch, uint32_t last_counter) { signer_.on_session(epoch, last_counter); }
+    void set_command_key(const security::SipHashKey& key) {
+        signer_ = make_signer(key);
+    }
+    void set_auth_session(uint32_t epoch, uint32_t last_counter) { signer_.trust_session(epoch, last_counter); }
     bool auth_session_known() const { return signer_.ready(); }
+    // An AuthChallenge frame when the session is unknown or named another epoch; else false.
+    bool auth_challenge(can::CanFrame& frame) {
+        if (!signer_.wants_challenge()) return false;
+        frame = signer_.challenge();
+        return true;
+    }
 
     // Parameter writes the operator sends before anything else, one ParamWrite (with its
     // AuthTag) per tick from tick 1, as `mht_ctl param set` would: the run's parameter file and
@@ -78,7 +87,12 @@ public:
 
 private:
     int heartbeat_ticks_;
-    CommandSigner signer_{kDevelopmentKey};
+    CommandSigner signer_{make_signer(kDevelopmentKey)};
+    static CommandSigner make_signer(const security::SipHashKey& key) {
+        CommandSigner s(key);
+        s.accept_boot_announcement(true);
+        return s;
+    }
     can::CanTransmitter tx_;
     can::CanReceiver rx_;
     StepOutputs<Q16> outputs_{};

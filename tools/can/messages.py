@@ -247,14 +247,31 @@ MESSAGES = [
     # alive counter would, and the 8 bytes are taken.
     message("AuthTag", 0x3F0, 8, "operator", "OPERATOR", ["FW"], None, False,
             "Follows every authenticated command (ModeRequest, OperatorHeartbeat, "
-            "FormationSetpoint, PostureSetpoint, ParamWrite, ParamSave): its freshness counter and "
-            "truncated SipHash-2-4 MAC. Sent once per command, so its rate is theirs (~30/s).",
-            [integer("counter", 0, 32, "1", 0, 2147483647,
-                     "freshness counter: above the last one the firmware accepted this boot "
-                     "(FirmwareAuthSession.last_counter), at most 10000 more"),
+            "FormationSetpoint, PostureSetpoint, ParamWrite, ParamSave) within 5 ms: the "
+            "command's CAN ID, its freshness counter (low 16 bits) and MAC bits 0..31 of "
+            "SipHash-2-4. Sent once per command, so its rate is theirs (~30/s).",
+            [integer("command_id", 0, 11, "1", 0, 2047,
+                     "CAN ID of the command this tag authenticates"),
+             integer("counter", 16, 16, "1", 0, 65535,
+                     "low 16 bits of the freshness counter: above the last one the firmware "
+                     "accepted this boot (FirmwareAuthSession.last_counter), at most 10000 more"),
              integer("mac", 32, 32, "1", -2147483648, 2147483647,
-                     "low 32 bits of SipHash-2-4(key, 'M', epoch, ID, DLC, data, counter): "
+                     "bits 0..31 of SipHash-2-4(key, 'M', epoch, ID, DLC, data, counter): "
                      "a bit pattern, read it as u32", signed=True)]),
+    message("AuthTagExt", 0x3F1, 8, "operator", "OPERATOR", ["FW"], None, False,
+            "Second half of a 64-bit MAC, right after the AuthTag of a ParamWrite or ParamSave "
+            "(the commands that change what survives a reboot).",
+            [integer("command_id", 0, 11, "1", 0, 2047, "CAN ID of the command, as in its AuthTag"),
+             integer("counter", 16, 16, "1", 0, 65535, "as in its AuthTag"),
+             integer("mac_high", 32, 32, "1", -2147483648, 2147483647,
+                     "bits 32..63 of the same SipHash-2-4: a bit pattern, read it as u32",
+                     signed=True)]),
+    message("AuthChallenge", 0x3F2, 8, "operator", "OPERATOR", ["FW"], None, False,
+            "A console's fresh random nonce: the firmware answers with FirmwareAuthSession and "
+            "FirmwareAuthSessionTag computed over it, at the next tick and every 100 ms after.",
+            [integer("nonce", 0, 32, "1", -2147483648, 2147483647,
+                     "nonce bits 0..31 and 32..63 (bit patterns)", signed=True,
+                     names=["lo", "hi"])]),
     message("KeyProvision", 0x3F8, 8, "operator", "OPERATOR", ["FW"], None, False,
             "Provisioning: the 16-byte command key in three parts (0, 1, 2), part 2 ending "
             "with the key's fingerprint. Written only on a robot without a key or with its "
@@ -300,15 +317,29 @@ MESSAGES = [
                      "right MAC, counter more than 10000 above the last accepted"),
              integer("no_key", 32, 10, "1", 0, 1023, "tagged command while unprovisioned"),
              integer("untagged", 42, 10, "1", 0, 1023,
-                     "command replaced by the next before its tag came"),
-             integer("bad_tag", 52, 10, "1", 0, 1023, "tag with no command held, or DLC not 8")]),
+                     "command whose tag did not come within 5 ms (or pushed out of the four "
+                     "held slots)"),
+             integer("bad_tag", 52, 10, "1", 0, 1023, "tag with no command held (or held "
+                     "longer than 5 ms), naming another ID, or DLC not 8"),
+             flag("alarm", 62, "security event: a tag lockout happened since boot (latched)"),
+             flag("locked", 63, "tags refused now: 8 forged tags within 1 s lock them out "
+                  "for 1 s")]),
     message("FirmwareAuthSession", 0x403, 8, "report", "FW", ["OPERATOR"], 100, False,
             "What a console needs to sign: this boot's epoch and the last accepted counter "
-            "(a console starts, or resynchronises, at last_counter + 1).",
+            "(a console starts, or resynchronises, at last_counter + 1). Trusted only with the "
+            "FirmwareAuthSessionTag that follows it. Also sent at the next tick after an "
+            "AuthChallenge.",
             [integer("epoch", 0, 32, "1", 0, 2147483647,
                      "boot epoch the MACs cover (new every boot; 0 = none)"),
              integer("last_counter", 32, 32, "1", 0, 2147483647,
                      "counter of the last command accepted this boot (0 = none yet)")]),
+    message("FirmwareAuthSessionTag", 0x404, 8, "report", "FW", ["OPERATOR"], 100, False,
+            "Authenticates the FirmwareAuthSession before it: SipHash-2-4(key, 'S', nonce u64, "
+            "epoch u32, last_counter u32), nonce = the latest AuthChallenge (0 = none yet). "
+            "0 without a key.",
+            [integer("mac", 0, 32, "1", -2147483648, 2147483647,
+                     "MAC bits 0..31 and 32..63 (bit patterns)", signed=True,
+                     names=["lo", "hi"])]),
     message("TelemetryFollow", 0x410, 8, "report", "FW", ["OPERATOR"], 20, False,
             "Leader-follower errors and commands.",
             [q16("e_x", 0, 16, True, "0.001", "m", "-32.768", "32.767",

@@ -39,7 +39,7 @@ struct Console {
     uint32_t epoch = kEpoch;
     uint32_t counter = 0;
     CanTransmitter tx;
-    CanFrame last_command{}, last_tag{};
+    CanFrame last_command{}, last_tag{}, last_ext{};
 
     template <class M>
     CanFrame frame(const M& m) {
@@ -51,9 +51,12 @@ struct Console {
     void command(CanIo& io, const M& m, uint32_t now, uint32_t counter_step = 1) {
         last_command = frame(m);
         counter += counter_step;
-        last_tag = security::make_auth_tag(key, epoch, last_command, counter);
+        CanFrame tags[2];
+        const int n = security::make_auth_tags(key, epoch, last_command, counter, tags);
+        last_tag = tags[0];
+        last_ext = tags[1];
         io.receive(last_command, now);
-        io.receive(last_tag, now);
+        for (int i = 0; i < n; ++i) io.receive(tags[i], now);
     }
 };
 
@@ -171,7 +174,9 @@ TEST(CanIoAuth, ForgedReplayedStaleAndUntaggedCommandsAreRefusedCountedAndNeverA
     EXPECT_EQ(c.forged, 3u);
     EXPECT_EQ(c.replayed, 1u);
     EXPECT_EQ(c.stale, 1u);
-    EXPECT_EQ(c.untagged, 1u);
+    // 1 + 3: each forged command stays held, for a genuine tag that might still come (an
+    // attacker's wrong tag must not drop the genuine command), and expires unreleased.
+    EXPECT_EQ(c.untagged, 4u);
     EXPECT_EQ(c.orphan_tag, 1u);
     EXPECT_EQ(c.malformed_tag, 1u);
     EXPECT_EQ(c.accepted, 3u);
@@ -180,7 +185,7 @@ TEST(CanIoAuth, ForgedReplayedStaleAndUntaggedCommandsAreRefusedCountedAndNeverA
     EXPECT_EQ(r.errors.forged, 3u);
     EXPECT_EQ(r.errors.replayed, 1u);
     EXPECT_EQ(r.errors.stale, 1u);
-    EXPECT_EQ(r.errors.untagged, 1u);
+    EXPECT_EQ(r.errors.untagged, 4u);
     EXPECT_EQ(r.errors.bad_tag, 2u);
     EXPECT_EQ(r.errors.no_key, 0u);
     EXPECT_EQ(r.session.last_counter, 3u);
@@ -206,8 +211,15 @@ TEST(CanIoAuth, OnlyAuthenticatedSetpointsAndHeartbeatsFeedTheWatchdog) {
     io.fill_inputs(in, 600000);
     EXPECT_EQ(in.command_age_us, 599000u);  // still the one genuine heartbeat at 1 ms
     EXPECT_NEAR(in.command.range_d.to_double(), 1.0, 1e-6);  // the default, not the forged 3 m
+    // The eighth forged tag (t = 400 ms) locked the gate for 1 s: even the genuine console
+    // is refused until then (the watchdog's safe side), and taken after.
     op.command(io, OperatorHeartbeatMsg{}, 600000);
     io.fill_inputs(in, 600000);
+    EXPECT_EQ(in.command_age_us, 599000u);
+    EXPECT_GE(io.auth_counts().throttled, 1u);
+    const uint32_t unlocked = 400000 + security::kLockoutUs;
+    op.command(io, OperatorHeartbeatMsg{}, unlocked);
+    io.fill_inputs(in, unlocked);
     EXPECT_EQ(in.command_age_us, 0u);
 }
 

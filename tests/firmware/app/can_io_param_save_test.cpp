@@ -50,7 +50,10 @@ struct Console {
         CanFrame f;
         ASSERT_TRUE(tx.encode(m, f));
         io.receive(f, 0);
-        if (tagged) io.receive(security::make_auth_tag(key, kEpoch, f, ++counter), 0);
+        if (!tagged) return;
+        CanFrame tags[2];
+        const int n = security::make_auth_tags(key, kEpoch, f, ++counter, tags);
+        for (int i = 0; i < n; ++i) io.receive(tags[i], 0);
     }
     void save(CanIo& io, bool query = false) {
         ParamSaveMsg m;
@@ -217,12 +220,16 @@ TEST_F(CanIoParamSave, UntaggedAndForgedSavesAreRefusedCountedAndWriteNothing) {
     forger.key = kOtherKey;
 
     ParamSaveMsg m;
-    op.command(robot.io, m, /*tagged=*/false);  // held for its tag ...
+    op.command(robot.io, m, /*tagged=*/false);  // held for its tag, which never comes
     robot.io.serve_params(robot.rig.step);  // between ticks
-    forger.save(robot.io);                      // ... replaced by a forged one: untagged + forged
+    forger.save(robot.io);                      // a forged one: refused
     robot.io.serve_params(robot.rig.step);  // between ticks
     EXPECT_FALSE(save_result(robot.io).has_value());
-    EXPECT_EQ(robot.io.auth_counts().untagged, 1u);
+    // Both held saves expire unreleased after kHoldTimeoutUs (any frame runs the expiry).
+    CanFrame unknown;
+    unknown.id = 0x7FF;  // not in the catalogue
+    robot.io.receive(unknown, security::kHoldTimeoutUs + 1);
+    EXPECT_EQ(robot.io.auth_counts().untagged, 2u);
     EXPECT_EQ(robot.io.auth_counts().forged, 1u);
     EXPECT_EQ(robot.flash->operations(), ops);
     EXPECT_EQ(robot.io.param_saves_written(), 0u);

@@ -45,7 +45,9 @@ struct Bus {
     void command(CanIo& io, const M& m, uint32_t now) {
         const CanFrame f = frame(m);
         io.receive(f, now);
-        io.receive(security::make_auth_tag(kKey, kEpoch, f, ++counter), now);
+        CanFrame tags[2];
+        const int n = security::make_auth_tags(kKey, kEpoch, f, ++counter, tags);
+        for (int i = 0; i < n; ++i) io.receive(tags[i], now);
     }
     void sensors(CanIo& io, uint32_t now, double rate = 0.5, double accel_z = 9.81) {
         for (int leg = 0; leg < kLegCount; ++leg) {
@@ -307,9 +309,9 @@ TEST(CanIo, OutputsAtTheirPeriodsVoltagesLastInLegOrder) {
     EXPECT_EQ(telemetry_frames, 10);  // 20 ms over 200 ms
     io.set_report_every_tick(true);
     CanFrame frames[CanIo::kMaxTxFrames];
-    // Status, rx errors, auth errors, auth session; telemetry (3 + a rate-command frame per
-    // leg); voltages.
-    EXPECT_EQ(io.make_frames(out, 0, frames, CanIo::kMaxTxFrames), 4 + 3 + 4 + 4);
+    // Status, rx errors, auth errors, auth session and its tag; telemetry (3 + a rate-command
+    // frame per leg); voltages.
+    EXPECT_EQ(io.make_frames(out, 0, frames, CanIo::kMaxTxFrames), 5 + 3 + 4 + 4);
 }
 
 }  // namespace

@@ -44,9 +44,11 @@ TEST(CanCatalogue, EverythingTheFirmwareActsOnAndEveryActuatorCommandIsProtected
         const MessageSpec& m = kMessages[i];
         const bool to_firmware = (m.receivers & node_bit(Node::FW)) != 0;
         const bool command = m.message_class != MessageClass::Report;
-        // AuthTag and KeyProvision carry their own check in all 8 bytes: the MAC over the
-        // command and a fresh counter, the key's fingerprint (firmware/security/README.md).
-        const bool own_check = kind_of(m) == Kind::AuthTag || kind_of(m) == Kind::KeyProvision;
+        // AuthTag, AuthTagExt and KeyProvision carry their own check in all 8 bytes: the MAC
+        // over the command and a fresh counter, the key's fingerprint (firmware/security/README.md).
+        // AuthChallenge is a random nonce: every value is valid, and the firmware only answers it.
+        const bool own_check = kind_of(m) == Kind::AuthTag || kind_of(m) == Kind::AuthTagExt ||
+                               kind_of(m) == Kind::AuthChallenge || kind_of(m) == Kind::KeyProvision;
         if (own_check) EXPECT_EQ(m.dlc, 8) << m.name;
         if ((to_firmware || command) && !own_check) EXPECT_TRUE(m.e2e) << m.name;
         if (m.e2e) EXPECT_GE(m.dlc, kE2EMinDlc) << m.name;

@@ -61,6 +61,21 @@ uint32_t libsodium_tag(const SipHashKey& key, uint32_t epoch, const CanFrame& f,
     return uint32_t{out[0]} | (uint32_t{out[1]} << 8) | (uint32_t{out[2]} << 16) | (uint32_t{out[3]} << 24);
 }
 
+uint64_t libsodium_tag64(const SipHashKey& key, uint32_t epoch, const CanFrame& f, uint32_t counter) {
+    std::vector<uint8_t> m = {'M'};
+    for (int i = 0; i < 4; ++i) m.push_back(static_cast<uint8_t>(epoch >> (8 * i)));
+    m.push_back(static_cast<uint8_t>(f.id));
+    m.push_back(static_cast<uint8_t>(f.id >> 8));
+    m.push_back(f.dlc);
+    for (int i = 0; i < f.dlc; ++i) m.push_back(f.data[i]);
+    for (int i = 0; i < 4; ++i) m.push_back(static_cast<uint8_t>(counter >> (8 * i)));
+    unsigned char out[crypto_shorthash_BYTES];
+    crypto_shorthash(out, m.data(), m.size(), key.bytes);
+    uint64_t v = 0;
+    for (int i = 7; i >= 0; --i) v = (v << 8) | out[i];
+    return v;
+}
+
 uint32_t tag_mac(const CanFrame& tag) {
     return uint32_t{tag.data[4]} | (uint32_t{tag.data[5]} << 8) | (uint32_t{tag.data[6]} << 16) |
            (uint32_t{tag.data[7]} << 24);
@@ -77,13 +92,19 @@ TEST(CommandMac, TagFrameMatchesTheDocumentedLayoutComputedWithLibsodium) {
         for (auto& b : f.data) b = static_cast<uint8_t>(rng());
         const auto counter = static_cast<uint32_t>(rng());
         const auto epoch = static_cast<uint32_t>(rng());
-        const CanFrame tag = make_auth_tag(key, epoch, f, counter);
-        ASSERT_EQ(tag.id, kAuthTagId);
-        ASSERT_EQ(tag.dlc, 8);
-        ASSERT_EQ(uint32_t{tag.data[0]} | (uint32_t{tag.data[1]} << 8) | (uint32_t{tag.data[2]} << 16) |
-                      (uint32_t{tag.data[3]} << 24),
-                  counter);
-        ASSERT_EQ(tag_mac(tag), libsodium_tag(key, epoch, f, counter)) << run;
+        if (run % 2 == 0) f.id = run % 4 == 0 ? 0x320 : 0x323;  // half of them long-MAC
+        CanFrame tags[2];
+        const int n = make_auth_tags(key, epoch, f, counter, tags);
+        ASSERT_EQ(n, requires_long_mac(f.id) ? 2 : 1);
+        const uint64_t expected = libsodium_tag64(key, epoch, f, counter);
+        for (int i = 0; i < n; ++i) {
+            const CanFrame& tag = tags[i];
+            ASSERT_EQ(tag.id, i == 0 ? kAuthTagId : kAuthTagExtId);
+            ASSERT_EQ(tag.dlc, 8);
+            ASSERT_EQ(uint32_t{tag.data[0]} | (uint32_t{tag.data[1]} << 8), f.id);  // the command it names
+            ASSERT_EQ(uint32_t{tag.data[2]} | (uint32_t{tag.data[3]} << 8), counter & 0xFFFFu);
+            ASSERT_EQ(tag_mac(tag), static_cast<uint32_t>(expected >> (32 * i))) << run;
+        }
     }
 }
 
@@ -114,19 +135,23 @@ TEST_F(Gate, GenuineCommandsAreReleasedUnchanged) {
 }
 
 TEST_F(Gate, ForgedTagsAreRejectedAndCounted) {
+    // Slower than the throttle (kMaxFailures per kFailureWindowUs): every guess is verified.
     const CanFrame cmd = posture_setpoint(3);
     std::mt19937 rng(5);
-    constexpr int kGuesses = 20000;
+    constexpr int kGuesses = 2000;
+    uint32_t now = 0;
     for (int i = 0; i < kGuesses; ++i) {
         CanFrame out{};
-        auth_.on_frame(cmd, out);
+        now += kFailureWindowUs / (kMaxFailures - 1) + 1;
+        auth_.on_frame(cmd, out, now);
         CanFrame tag = make_auth_tag(key_, kEpoch, cmd, 1);
         const auto guess = static_cast<uint32_t>(rng());
         if (guess == tag_mac(tag)) continue;  // (a right guess is not a forgery)
         for (int b = 0; b < 4; ++b) tag.data[4 + b] = static_cast<uint8_t>(guess >> (8 * b));
-        ASSERT_EQ(auth_.on_frame(tag, out), GateResult::Rejected);
+        ASSERT_EQ(auth_.on_frame(tag, out, now), GateResult::Rejected);
     }
     EXPECT_EQ(auth_.counts().forged, static_cast<uint32_t>(kGuesses));
+    EXPECT_EQ(auth_.counts().lockouts, 0u);
     EXPECT_EQ(auth_.counts().accepted, 0u);
     EXPECT_EQ(auth_.last_counter(), 0u);  // a forgery does not move the counter
 }
@@ -216,14 +241,17 @@ TEST_F(Gate, UntaggedOrphanedAndMalformedAreCountedAndOtherFramesPass) {
     CanFrame out{};
     const CanFrame a = posture_setpoint(1);
     const CanFrame b = posture_setpoint(2);
-    EXPECT_EQ(auth_.on_frame(a, out), GateResult::Held);
-    EXPECT_EQ(auth_.on_frame(b, out), GateResult::Held);  // a never got its tag
-    // a's tag now arrives: it does not authenticate b.
-    EXPECT_EQ(auth_.on_frame(make_auth_tag(key_, kEpoch, a, 1), out), GateResult::Rejected);
+    EXPECT_EQ(auth_.on_frame(a, out, 0), GateResult::Held);
+    EXPECT_EQ(auth_.on_frame(b, out, 100), GateResult::Held);
+    // a's tag then comes: it names the ID both have, and authenticates a (not b).
+    EXPECT_EQ(auth_.on_frame(make_auth_tag(key_, kEpoch, a, 1), out, 200), GateResult::Released);
+    EXPECT_TRUE(same_frame(out, a));
+    // b got no tag within kHoldTimeoutUs: dropped, and its late tag is an orphan.
+    EXPECT_EQ(auth_.on_frame(make_auth_tag(key_, kEpoch, b, 2), out, 100 + kHoldTimeoutUs + 1),
+              GateResult::Rejected);
     EXPECT_EQ(auth_.counts().untagged, 1u);
-    EXPECT_EQ(auth_.counts().forged, 1u);
-    EXPECT_EQ(auth_.on_frame(make_auth_tag(key_, kEpoch, a, 2), out), GateResult::Rejected);
     EXPECT_EQ(auth_.counts().orphan_tag, 1u);
+    EXPECT_EQ(auth_.counts().forged, 0u);
     CanFrame short_tag = make_auth_tag(key_, kEpoch, a, 3);
     short_tag.dlc = 7;
     EXPECT_EQ(auth_.on_frame(a, out), GateResult::Held);
@@ -233,8 +261,8 @@ TEST_F(Gate, UntaggedOrphanedAndMalformedAreCountedAndOtherFramesPass) {
     joints.id = 0x110;
     joints.dlc = 8;
     EXPECT_EQ(auth_.on_frame(joints, out), GateResult::PassThrough);
-    EXPECT_EQ(auth_.counts().accepted, 0u);
-    for (uint32_t id : {0x300u, 0x301u, 0x310u, 0x311u, 0x320u}) EXPECT_TRUE(requires_authentication(id));
+    EXPECT_EQ(auth_.counts().accepted, 1u);  // a, above
+    for (uint32_t id : {0x300u, 0x301u, 0x310u, 0x311u, 0x320u, 0x323u}) EXPECT_TRUE(requires_authentication(id));
     for (uint32_t id : {0x000u, 0x110u, 0x210u, 0x321u, 0x400u}) EXPECT_FALSE(requires_authentication(id));
 }
 
