@@ -69,9 +69,10 @@ const char* auth_state_name(AuthState s) {
 std::string auth_line(const FirmwareAuthErrorsMsg& a, const FirmwareAuthSessionMsg& s) {
     char b[256];
     std::snprintf(b, sizeof b,
-                  " | auth %s epoch %u last %u refused: forged %u replayed %u stale %u no_key %u untagged %u bad_tag %u",
+                  " | auth %s epoch %u last %u refused: forged %u replayed %u stale %u no_key %u untagged %u bad_tag %u"
+                  "%s%s",
                   auth_state_name(a.state), s.epoch, s.last_counter, a.forged, a.replayed, a.stale, a.no_key,
-                  a.untagged, a.bad_tag);
+                  a.untagged, a.bad_tag, a.alarm ? " ALARM" : "", a.locked ? " LOCKED" : "");
     return b;
 }
 

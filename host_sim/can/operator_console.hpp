@@ -51,6 +51,7 @@ public:
     // Waits (up to timeout_ms) for the firmware's FirmwareAuthSession; true once it is known.
     bool sync_session(int timeout_ms);
     const CommandSigner& signer() const { return signer_; }
+    CommandSigner& signer() { return signer_; }  // to sign frames encoded elsewhere
 
     // Receives frames (heartbeat going) until on_frame returns true or timeout_ms passes;
     // true if on_frame said done. timeout_ms < 0: until on_frame says done or stop() is set.

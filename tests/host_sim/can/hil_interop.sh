@@ -45,9 +45,10 @@ bad_crc=$(frame 000 0 '' 5A)
 bad_dlc="000#${estop#000#}00"
 param3=$(frame 321 3 00)
 param9=$(frame 321 9 00)
-# A forged ModeRequest(Idle): right CRC, its AuthTag's MAC made up (counter 0x7FFFFF00).
+# A forged ModeRequest(Idle): right CRC, its AuthTag (naming ID 0x300, counter bits 0xFF00)
+# with a made-up MAC.
 forged_mode=$(frame 300 5 01)
-forged_tag="3F0#00FFFF7FEFBEADDE"
+forged_tag="3F0#000300FFEFBEADDE"
 echo "frames: estop $estop, bad CRC $bad_crc, bad DLC $bad_dlc, ParamRead $param3 twice, $param9, forged $forged_mode $forged_tag"
 "$repo/tools/vcan-vm" --prepare >/dev/null || { echo "FAIL vcan-vm --prepare"; exit 1; }
 
@@ -163,7 +164,9 @@ print("auth errors before", auth_before, "after", auth_after)
 check("the firmware authenticates (FirmwareAuthErrors state READY)", auth_after["state"] == 1, str(auth_after))
 check("the forged ModeRequest is counted once (forged)", auth_delta["forged"] == 1, str(auth_delta))
 check("the replayed FormationSetpoint is counted once (replayed)", auth_delta["replayed"] == 1, str(auth_delta))
-check("no other authentication refusal", all(auth_delta[k] == 0 for k in ["stale", "no_key", "untagged", "bad_tag"]),
+# The forged command stays held for a genuine tag that never comes, then expires: untagged.
+check("the forged ModeRequest then expires once (untagged)", auth_delta["untagged"] == 1, str(auth_delta))
+check("no other authentication refusal", all(auth_delta[k] == 0 for k in ["stale", "no_key", "bad_tag"]),
       str(auth_delta))
 modes_between = {d[0] & 0x0F for (t, i, d) in frames[first_bad:estop_at] if i == 0x400}
 print("modes/faults before the ESTOP:", sorted({(d[0] & 0x0F, hex(int.from_bytes(d[1:3], "little"))) for (t, i, d) in frames[:estop_at] if i == 0x400}))
