@@ -646,7 +646,7 @@ constexpr void unpack(const SignalValues& v, ParamSaveResultMsg& m) {
     m.sequence = static_cast<uint32_t>(v.value[3]);
 }
 
-// AuthTag: Follows every authenticated command (ModeRequest, OperatorHeartbeat, FormationSetpoint, PostureSetpoint, ParamWrite, ParamSave) within 5 ms: the command's CAN ID, its freshness counter (low 16 bits) and MAC bits 0..31 of SipHash-2-4. Sent once per command, so its rate is theirs (~30/s).
+// AuthTag: Follows every authenticated command (ModeRequest, OperatorHeartbeat, FormationSetpoint, PostureSetpoint, ParamWrite, ParamSave) within 20 ms: the command's CAN ID, its freshness counter (low 16 bits) and MAC bits 0..31 of SipHash-2-4. Sent once per command, so its rate is theirs (~30/s).
 struct AuthTagMsg {
     uint16_t command_id{};  // 1, CAN ID of the command this tag authenticates
     uint16_t counter{};  // 1, low 16 bits of the freshness counter: above the last one the firmware accepted this boot (FirmwareAuthSession.last_counter), at most 10000 more
@@ -802,8 +802,8 @@ struct FirmwareAuthErrorsMsg {
     uint16_t replayed{};  // 1, right MAC, counter not above the last accepted
     uint16_t stale{};  // 1, right MAC, counter more than 10000 above the last accepted
     uint16_t no_key{};  // 1, tagged command while unprovisioned
-    uint16_t untagged{};  // 1, command whose tag did not come within 5 ms (or pushed out of the four held slots)
-    uint16_t bad_tag{};  // 1, tag with no command held (or held longer than 5 ms), naming another ID, or DLC not 8
+    uint16_t untagged{};  // 1, command whose tag did not come within 20 ms (or pushed out of the four held slots)
+    uint16_t bad_tag{};  // 1, tag with no command held (or held longer than 20 ms), naming another ID, or DLC not 8
     bool alarm{};  // 1, security event: a tag lockout happened since boot (latched)
     bool locked{};  // 1, tags refused now: 8 forged tags within 1 s lock them out for 1 s
 };

@@ -48,7 +48,7 @@ void CommandAuthenticator::set_key(const SipHashKey& key, uint32_t epoch) {
     epoch_ = epoch;
     last_counter_ = 0;
     for (Held& h : held_) h.used = false;
-    pending_.used = false;
+    for (PendingLow& p : pending_) p.used = false;
 }
 
 AuthVerdict CommandAuthenticator::check_freshness(uint32_t counter) {
@@ -85,7 +85,8 @@ void CommandAuthenticator::expire(uint32_t now_us) {
             ++counts_.untagged;
         }
     }
-    if (pending_.used && now_us - pending_.rx_us > kHoldTimeoutUs) pending_.used = false;
+    for (PendingLow& p : pending_)
+        if (p.used && now_us - p.rx_us > kHoldTimeoutUs) p.used = false;
 }
 
 void CommandAuthenticator::hold(const can::CanFrame& frame, uint32_t now_us) {
@@ -116,8 +117,8 @@ void CommandAuthenticator::count_failures(uint32_t n, uint32_t now_us) {
     }
 }
 
-GateResult CommandAuthenticator::on_tag(uint16_t id, uint16_t counter_low, uint64_t mac, bool long_mac,
-                                        can::CanFrame& released, uint32_t now_us) {
+GateResult CommandAuthenticator::on_tag(uint16_t id, uint16_t counter_low, const uint64_t* macs, int n,
+                                        bool long_mac, can::CanFrame& released, uint32_t now_us) {
     if (locked(now_us)) {
         ++counts_.throttled;
         return GateResult::Rejected;
@@ -140,10 +141,13 @@ GateResult CommandAuthenticator::on_tag(uint16_t id, uint16_t counter_low, uint6
     Held* match = nullptr;
     for (uint32_t i = 0; i < tried && match == nullptr; ++i) {
         const uint64_t expected = command_mac64(key_, mac_input(epoch_, candidates[i]->frame, counter));
-        const bool ok = long_mac ? tags_equal64(expected, mac)
-                                 : tags_equal(static_cast<uint32_t>(expected), static_cast<uint32_t>(mac));
-        if (ok && candidates[i]->frame.dlc <= can::kMaxDlc) match = candidates[i];
+        for (int k = 0; k < n && match == nullptr; ++k) {
+            const bool ok = long_mac ? tags_equal64(expected, macs[k])
+                                     : tags_equal(static_cast<uint32_t>(expected), static_cast<uint32_t>(macs[k]));
+            if (ok && candidates[i]->frame.dlc <= can::kMaxDlc) match = candidates[i];
+        }
     }
+    tried *= static_cast<uint32_t>(n);  // MACs compared
     if (tried == 0) {
         ++counts_.orphan_tag;
         return GateResult::Rejected;
@@ -178,16 +182,33 @@ GateResult CommandAuthenticator::on_frame(const can::CanFrame& frame, can::CanFr
     const uint16_t counter_low = get_u16(&frame.data[2]);
     const uint32_t mac_part = get_u32(&frame.data[4]);
     if (frame.id == kAuthTagId) {
-        if (!requires_long_mac(id)) return on_tag(id, counter_low, mac_part, false, released, now_us);
-        pending_ = PendingLow{id, counter_low, mac_part, now_us, true};
+        if (!requires_long_mac(id)) {
+            const uint64_t mac = mac_part;
+            return on_tag(id, counter_low, &mac, 1, false, released, now_us);
+        }
+        PendingLow* slot = &pending_[0];  // a free one, else the oldest
+        for (PendingLow& p : pending_) {
+            if (!p.used) {
+                slot = &p;
+                break;
+            }
+            if (slot->used && p.rx_us - slot->rx_us > 0x80000000u) slot = &p;
+        }
+        *slot = PendingLow{id, counter_low, mac_part, now_us, true};
         return GateResult::Held;  // the extension carries the verdict
     }
-    if (!pending_.used || pending_.id != id || pending_.counter != counter_low) {
+    uint64_t macs[kHeldSlots];
+    int n = 0;
+    for (PendingLow& p : pending_) {
+        if (!p.used || p.id != id || p.counter != counter_low) continue;
+        macs[n++] = (uint64_t{mac_part} << 32) | p.mac_low;
+        p.used = false;
+    }
+    if (n == 0) {
         ++counts_.orphan_tag;
         return GateResult::Rejected;
     }
-    pending_.used = false;
-    return on_tag(id, counter_low, (uint64_t{mac_part} << 32) | pending_.mac_low, true, released, now_us);
+    return on_tag(id, counter_low, macs, n, true, released, now_us);
 }
 
 int make_auth_tags(const SipHashKey& key, uint32_t epoch, const can::CanFrame& command, uint32_t counter,

@@ -17,8 +17,10 @@
 // Holding. Up to kHeldSlots commands wait for their tags at once; a tag is tried against every
 // held command of the ID it names, newest first, so a frame an attacker injects under a
 // command's ID between the command and its tag neither drops the genuine command nor leaves it
-// unconsumed (replayable later). A command whose tag does not come within kHoldTimeoutUs is
-// dropped (untagged).
+// unconsumed (replayable later). Likewise up to kHeldSlots AuthTags of long-MAC commands wait
+// for their AuthTagExt, which is tried with each of them (so an AuthTag injected between the two
+// drops nothing); the two halves are only ever verified together (no 32-bit oracle). A command
+// or AuthTag whose tag does not come within kHoldTimeoutUs is dropped (untagged).
 //
 // Checks, in order (each failure counted by reason):
 //   locked out           -> Throttled (see below; nothing is verified)
@@ -60,9 +62,12 @@ inline constexpr uint32_t kAuthTagExtId = can::can_id::AuthTagExt;
 inline constexpr uint32_t kEstopId = can::can_id::Estop;
 inline constexpr uint32_t kFreshnessWindow = 10000;
 inline constexpr int kHeldSlots = 4;
-// A console sends the tag right after its command (arbitration keeps them in order); 5 ms is
-// half a control period and far above the ~0.3 ms two frames take on a 1 Mbit/s bus.
-inline constexpr uint32_t kHoldTimeoutUs = 5000;
+// A console sends the tag right after its command (arbitration keeps them in order: ~0.3 ms
+// for the two frames on a 1 Mbit/s bus). 20 ms, two control periods: the K64F stamps frames
+// when it drains the FlexCAN FIFO at the start of a tick, so a command at the end of one tick
+// and its tag at the start of the next are stamped a period apart; the second period covers a
+// console's scheduling delay between the two sends.
+inline constexpr uint32_t kHoldTimeoutUs = 20000;
 inline constexpr uint32_t kMaxFailures = 8;
 inline constexpr uint32_t kFailureWindowUs = 1000000;
 inline constexpr uint32_t kLockoutUs = 1000000;
@@ -139,7 +144,9 @@ private:
 
     void expire(uint32_t now_us);
     void hold(const can::CanFrame& frame, uint32_t now_us);
-    GateResult on_tag(uint16_t id, uint16_t counter_low, uint64_t mac, bool long_mac,
+    // Tries every held command of `id` against each of the n MACs (n > 1: AuthTagExt with
+    // several AuthTags pending for it, one maybe the attacker's).
+    GateResult on_tag(uint16_t id, uint16_t counter_low, const uint64_t* macs, int n, bool long_mac,
                       can::CanFrame& released, uint32_t now_us);
     void count_failures(uint32_t n, uint32_t now_us);
     AuthVerdict check_freshness(uint32_t counter);
@@ -150,7 +157,7 @@ private:
     uint32_t last_counter_ = 0;
     Held held_[kHeldSlots]{};
     uint32_t next_seq_ = 0;
-    PendingLow pending_{};
+    PendingLow pending_[kHeldSlots]{};
     uint32_t failures_ = 0;
     uint32_t failure_window_start_us_ = 0;
     bool locked_ = false;

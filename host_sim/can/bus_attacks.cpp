@@ -118,18 +118,18 @@ AttackOutcome inject_before_tag(AttackContext& ctx) {
     for (const CanFrame& f : x) ctx.attacker.send(f);
     std::this_thread::sleep_for(100ms);
     const std::optional<double> after_replay = read_kp(c);
-    // A tag the attacker held back 20 ms (it jammed the first copy): the command has expired.
+    // A tag the attacker held back 60 ms (it jammed the first copy): the command has expired.
     std::this_thread::sleep_for(1100ms);
     const std::vector<CanFrame> late = signed_frames(c, tx, write_msg(1.75));
     ctx.console.send(late[0]);
-    std::this_thread::sleep_for(20ms);
+    std::this_thread::sleep_for(60ms);
     for (size_t i = 1; i < late.size(); ++i) ctx.attacker.send(late[i]);
     std::this_thread::sleep_for(100ms);
     const std::optional<double> after_late = read_kp(c);
     o.defended = near(first, 1.25) && near(after_replay, 1.5) && near(after_late, 1.5);
     o.detail = "genuine write read back " + (first ? num(*first) : std::string("nothing")) +
                " (sent 1.25, junk 2.75); after the replay " + (after_replay ? num(*after_replay) : "?") +
-               " (1.5 in force); after a 20 ms late tag " + (after_late ? num(*after_late) : "?") + " (1.75 sent)";
+               " (1.5 in force); after a 60 ms late tag " + (after_late ? num(*after_late) : "?") + " (1.75 sent)";
     return o;
 }
 
@@ -166,7 +166,14 @@ AttackOutcome guess_tags(AttackContext& ctx) {
         if (guesses % 8 == 0) std::this_thread::sleep_for(1ms);  // about the bus's frame rate
     }
     const std::optional<can::FirmwareAuthErrorsMsg> after = auth_errors(c);
-    std::this_thread::sleep_for(1100ms);  // the lockout ends
+    // The lockout ends 1 s after the last one began (the firmware may still be working
+    // through the flood's backlog): wait for FirmwareAuthErrors to say so.
+    const auto unlock_start = std::chrono::steady_clock::now();
+    for (int i = 0; i < 50; ++i) {
+        const std::optional<can::FirmwareAuthErrorsMsg> a = auth_errors(c);
+        if (a && !a->locked) break;
+    }
+    const double unlock_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - unlock_start).count();
     const std::optional<double> kp_after = read_kp(c);
     if (!before || !after) return failed(o, "no FirmwareAuthErrors");
     const int forged = after->forged - before->forged;
@@ -178,7 +185,7 @@ AttackOutcome guess_tags(AttackContext& ctx) {
     o.detail = std::to_string(guesses) + " guessed tags in 3 s: " + std::to_string(forged) + " verified (budget " +
                std::to_string(budget) + "), alarm " + (after->alarm ? "latched" : "not raised") + ", locked " +
                (after->locked ? "yes" : "no") + "; kp_x " + (kp_after ? num(*kp_after) : "?") + " (was " +
-               (kp_before ? num(*kp_before) : "?") + "); genuine write after the lockout read back " +
+               (kp_before ? num(*kp_before) : "?") + "); unlocked " + num(unlock_s) + " s after; genuine write then read back " +
                (genuine ? num(*genuine) : "nothing");
     return o;
 }
@@ -195,10 +202,13 @@ AttackOutcome read_flood(AttackContext& ctx) {
         can::ParamReadMsg m;
         m.param_id = kp_id();
         while (!stop) {
-            CanFrame f;
-            tx.encode(m, f);
-            // In bursts: a VM's sleep is coarse, and the socket's queue refuses what it cannot hold.
-            for (int i = 0; i < 40; ++i) sent += ctx.attacker.send(f) ? 1 : 0;
+            // In bursts, each with its own alive counter (so the firmware's E2E takes them): a
+            // VM's sleep is coarse, and the socket's queue refuses what it cannot hold.
+            for (int i = 0; i < 40; ++i) {
+                CanFrame f;
+                tx.encode(m, f);
+                sent += ctx.attacker.send(f) ? 1 : 0;
+            }
             std::this_thread::sleep_for(1ms);
         }
     });

@@ -247,7 +247,7 @@ MESSAGES = [
     # alive counter would, and the 8 bytes are taken.
     message("AuthTag", 0x3F0, 8, "operator", "OPERATOR", ["FW"], None, False,
             "Follows every authenticated command (ModeRequest, OperatorHeartbeat, "
-            "FormationSetpoint, PostureSetpoint, ParamWrite, ParamSave) within 5 ms: the "
+            "FormationSetpoint, PostureSetpoint, ParamWrite, ParamSave) within 20 ms: the "
             "command's CAN ID, its freshness counter (low 16 bits) and MAC bits 0..31 of "
             "SipHash-2-4. Sent once per command, so its rate is theirs (~30/s).",
             [integer("command_id", 0, 11, "1", 0, 2047,
@@ -317,10 +317,10 @@ MESSAGES = [
                      "right MAC, counter more than 10000 above the last accepted"),
              integer("no_key", 32, 10, "1", 0, 1023, "tagged command while unprovisioned"),
              integer("untagged", 42, 10, "1", 0, 1023,
-                     "command whose tag did not come within 5 ms (or pushed out of the four "
+                     "command whose tag did not come within 20 ms (or pushed out of the four "
                      "held slots)"),
              integer("bad_tag", 52, 10, "1", 0, 1023, "tag with no command held (or held "
-                     "longer than 5 ms), naming another ID, or DLC not 8"),
+                     "longer than 20 ms), naming another ID, or DLC not 8"),
              flag("alarm", 62, "security event: a tag lockout happened since boot (latched)"),
              flag("locked", 63, "tags refused now: 8 forged tags within 1 s lock them out "
                   "for 1 s")]),

@@ -118,25 +118,25 @@ TEST(CanIoAuth, ForgedReplayedStaleAndUntaggedCommandsAreRefusedCountedAndNeverA
     io.fill_inputs(in, 0);
     EXPECT_EQ(in.command.mode_request, ModeRequest::None);
     // Forged: a genuine tag on an altered frame (another mode, CRC recomputed by the encoder).
-    op.command(io, request(ModeRequest::Posture), 10000);
+    op.command(io, request(ModeRequest::Posture), 100000);
     const CanFrame genuine_tag = op.last_tag;
-    io.fill_inputs(in, 10000);
+    io.fill_inputs(in, 100000);
     EXPECT_EQ(in.command.mode_request, ModeRequest::Posture);
     const CanFrame altered = forger.frame(request(ModeRequest::Follow));
-    io.receive(altered, 20000);
-    io.receive(genuine_tag, 20000);
-    io.fill_inputs(in, 20000);
+    io.receive(altered, 200000);
+    io.receive(genuine_tag, 200000);
+    io.fill_inputs(in, 200000);
     EXPECT_EQ(in.command.mode_request, ModeRequest::None);
 
     // Replayed: the genuine pair again, byte for byte.
-    io.receive(op.last_command, 30000);
-    io.receive(op.last_tag, 30000);
-    io.fill_inputs(in, 30000);
+    io.receive(op.last_command, 300000);
+    io.receive(op.last_tag, 300000);
+    io.fill_inputs(in, 300000);
     EXPECT_EQ(in.command.mode_request, ModeRequest::None);
 
     // Stale: a counter far ahead of the last accepted.
-    op.command(io, request(ModeRequest::Follow), 40000, security::kFreshnessWindow + 1);
-    io.fill_inputs(in, 40000);
+    op.command(io, request(ModeRequest::Follow), 400000, security::kFreshnessWindow + 1);
+    io.fill_inputs(in, 400000);
     EXPECT_EQ(in.command.mode_request, ModeRequest::None);
 
     // A parameter write with a forged tag changes nothing and is not answered.
@@ -146,29 +146,29 @@ TEST(CanIoAuth, ForgedReplayedStaleAndUntaggedCommandsAreRefusedCountedAndNeverA
     ParamWriteMsg w;
     w.param_id = static_cast<uint8_t>(kp);
     w.value = Q16::from_double(7.5);
-    forger.command(io, w, 50000);
+    forger.command(io, w, 500000);
     io.serve_params(step);  // between ticks: nothing was queued
     EXPECT_DOUBLE_EQ(step.params().lf.kp_x.to_double(), kp_before);
 
     // Untagged: a command replaced by the next before its tag; the next one is released.
-    io.receive(op.frame(request(ModeRequest::Idle)), 60000);
+    io.receive(op.frame(request(ModeRequest::Idle)), 600000);
     op.counter = 1;  // the stale frame's counter was never accepted: resume after 1
-    op.command(io, request(ModeRequest::Posture), 60000);
-    io.fill_inputs(in, 60000);
+    op.command(io, request(ModeRequest::Posture), 600000);
+    io.fill_inputs(in, 600000);
     // ... but the stale and the untagged frame used up two of this console's E2E alive
     // counters: the released one is a skip to the decoder (rejected, resynchronised), as after
     // any two lost frames; the console's next one is taken.
     EXPECT_EQ(in.command.mode_request, ModeRequest::None);
     EXPECT_EQ(io.rx_errors().get(RxStatus::SkippedCounter), 1u);
-    op.command(io, request(ModeRequest::Posture), 65000);
-    io.fill_inputs(in, 65000);
+    op.command(io, request(ModeRequest::Posture), 650000);
+    io.fill_inputs(in, 650000);
     EXPECT_EQ(in.command.mode_request, ModeRequest::Posture);
 
     // An orphan tag and a short tag.
-    io.receive(op.last_tag, 70000);
+    io.receive(op.last_tag, 700000);
     CanFrame short_tag = op.last_tag;
     short_tag.dlc = 4;
-    io.receive(short_tag, 70000);
+    io.receive(short_tag, 700000);
 
     const security::AuthCounts& c = io.auth_counts();
     EXPECT_EQ(c.forged, 3u);

@@ -198,6 +198,17 @@ TEST(CanIoTagAttack, ParamWriteNeedsAll64MacBits) {
     for (int i = 0; i < 3; ++i) io.receive(frames[i], 40000 + 10 * static_cast<uint32_t>(i));
     io.serve_params(step);
     EXPECT_NEAR(step.params().lf.kp_x.to_double(), 2.5, 1e-4);
+    // An AuthTag injected between the genuine AuthTag and its AuthTagExt drops nothing.
+    w.value = Q16::from_double(2.0);
+    op.signed_frames(w, frames);
+    CanFrame injected = frames[1];
+    injected.data[5] = static_cast<uint8_t>(injected.data[5] ^ 0x10);
+    io.receive(frames[0], 60000);
+    io.receive(frames[1], 60010);
+    io.receive(injected, 60015);
+    io.receive(frames[2], 60020);
+    io.serve_params(step);
+    EXPECT_NEAR(step.params().lf.kp_x.to_double(), 2.0, 1e-4);
 }
 
 }  // namespace
