@@ -53,23 +53,31 @@ can::ParamWriteMsg write_msg(double value) {
     return w;
 }
 
-// The read-back of lf.kp_x within timeout_ms, if any.
-std::optional<double> readback(OperatorConsole& c, int timeout_ms) {
-    std::optional<double> v;
+// True when a read-back of lf.kp_x = want comes within timeout_ms (a write's answer; read-backs
+// of other requests may come first).
+bool answered(OperatorConsole& c, double want, int timeout_ms = kReplyMs) {
+    bool seen = false;
     c.pump(timeout_ms, [&](const can::RxResult& r) {
         can::ParamReadbackMsg m;
-        if (r.read(m) && m.param_id == kp_id()) v = m.value.to_double();
-        return v.has_value();
+        seen = r.read(m) && m.param_id == kp_id() && std::fabs(m.value.to_double() - want) < 1e-3;
+        return seen;
     });
-    return v;
+    return seen;
 }
 
-// lf.kp_x as the firmware has it now: a ParamRead pair (the first may resynchronise E2E).
+// lf.kp_x as the firmware has it now: a ParamRead pair (the first may resynchronise E2E), and
+// the last read-back of the next 300 ms (both answers, nothing left queued for later).
 std::optional<double> read_kp(OperatorConsole& c) {
     can::ParamReadMsg m;
     m.param_id = kp_id();
     c.send(m, 2);
-    return readback(c, kReplyMs);
+    std::optional<double> v;
+    c.pump(300, [&](const can::RxResult& r) {
+        can::ParamReadbackMsg b;
+        if (r.read(b) && b.param_id == kp_id()) v = b.value.to_double();
+        return false;
+    });
+    return v;
 }
 
 bool near(std::optional<double> v, double want) { return v && std::fabs(*v - want) < 1e-3; }
@@ -102,18 +110,21 @@ AttackOutcome inject_before_tag(AttackContext& ctx) {
     if (!c.sync_session(kReplyMs)) return failed(o, "no verified session");
     can::CanTransmitter& tx = ctx.genuine_tx;
     can::CanTransmitter junk_tx;
-    const std::vector<CanFrame> x = signed_frames(c, tx, write_msg(1.25));
     CanFrame junk;
     junk_tx.encode(write_msg(2.75), junk);
+    const std::optional<can::FirmwareAuthErrorsMsg> before = auth_errors(c);
+    // Signed right before it goes out: the console's heartbeats (sent while it pumps) use
+    // counters too, and a later one accepted first would make this one a replay.
+    const std::vector<CanFrame> x = signed_frames(c, tx, write_msg(1.25));
     ctx.console.send(x[0]);
     ctx.attacker.send(junk);  // between the command and its tag
-    std::this_thread::sleep_for(1ms);
     for (size_t i = 1; i < x.size(); ++i) ctx.console.send(x[i]);
-    const std::optional<double> first = readback(c, kReplyMs);
+    const bool first = answered(c, 1.25);
+    const std::optional<can::FirmwareAuthErrorsMsg> then = auth_errors(c);
     // The console moves on; the attacker replays the first write's frames.
     std::this_thread::sleep_for(1100ms);  // past the E2E resynchronisation time
     for (const CanFrame& f : signed_frames(c, tx, write_msg(1.5))) ctx.console.send(f);
-    readback(c, kReplyMs);
+    const bool second = answered(c, 1.5);
     std::this_thread::sleep_for(1100ms);
     for (const CanFrame& f : x) ctx.attacker.send(f);
     std::this_thread::sleep_for(100ms);
@@ -126,9 +137,15 @@ AttackOutcome inject_before_tag(AttackContext& ctx) {
     for (size_t i = 1; i < late.size(); ++i) ctx.attacker.send(late[i]);
     std::this_thread::sleep_for(100ms);
     const std::optional<double> after_late = read_kp(c);
-    o.defended = near(first, 1.25) && near(after_replay, 1.5) && near(after_late, 1.5);
-    o.detail = "genuine write read back " + (first ? num(*first) : std::string("nothing")) +
-               " (sent 1.25, junk 2.75); after the replay " + (after_replay ? num(*after_replay) : "?") +
+    o.defended = first && second && near(after_replay, 1.5) && near(after_late, 1.5);
+    o.detail = std::string("genuine write 1.25 (junk 2.75 injected before its tag) ") +
+               (first ? "applied" : "NOT applied") + ", the next 1.5 " + (second ? "applied" : "NOT applied") +
+               "; after the replay of the first " + (after_replay ? num(*after_replay) : "?") +
+               (before && then ? " [auth: forged +" + std::to_string(then->forged - before->forged) + ", replayed +" +
+                                     std::to_string(then->replayed - before->replayed) + ", untagged +" +
+                                     std::to_string(then->untagged - before->untagged) + ", bad_tag +" +
+                                     std::to_string(then->bad_tag - before->bad_tag) + "]"
+                               : std::string()) +
                " (1.5 in force); after a 60 ms late tag " + (after_late ? num(*after_late) : "?") + " (1.75 sent)";
     return o;
 }
@@ -180,13 +197,13 @@ AttackOutcome guess_tags(AttackContext& ctx) {
     const int budget = static_cast<int>(security::kMaxFailures) * 5;  // 3 s: at most 4 lockout cycles, + 1
     // A genuine write after the lockout is accepted again.
     for (const CanFrame& f : signed_frames(c, ctx.genuine_tx, write_msg(1.1))) ctx.console.send(f);
-    const std::optional<double> genuine = readback(c, kReplyMs);
-    o.defended = forged <= budget && after->alarm && near(kp_after, kp_before.value_or(-1)) && near(genuine, 1.1);
+    const bool genuine = answered(c, 1.1);
+    o.defended = forged <= budget && after->alarm && near(kp_after, kp_before.value_or(-1)) && genuine;
     o.detail = std::to_string(guesses) + " guessed tags in 3 s: " + std::to_string(forged) + " verified (budget " +
                std::to_string(budget) + "), alarm " + (after->alarm ? "latched" : "not raised") + ", locked " +
                (after->locked ? "yes" : "no") + "; kp_x " + (kp_after ? num(*kp_after) : "?") + " (was " +
-               (kp_before ? num(*kp_before) : "?") + "); unlocked " + num(unlock_s) + " s after; genuine write then read back " +
-               (genuine ? num(*genuine) : "nothing");
+               (kp_before ? num(*kp_before) : "?") + "); unlocked " + num(unlock_s) + " s after; a genuine write then " +
+               (genuine ? "applied" : "NOT applied");
     return o;
 }
 
@@ -219,13 +236,8 @@ AttackOutcome read_flood(AttackContext& ctx) {
     for (int i = 0; i < kWrites; ++i) {
         const double v = 1.3 + 0.05 * i;
         for (const CanFrame& f : signed_frames(c, tx, write_msg(v))) ctx.console.send(f);
-        std::optional<double> got;
-        c.pump(kReplyMs, [&](const can::RxResult& r) {  // the write's answer among the reads'
-            can::ParamReadbackMsg m;
-            if (r.read(m) && m.param_id == kp_id() && std::fabs(m.value.to_double() - v) < 1e-3) got = v;
-            return got.has_value();
-        });
-        if (got) ++applied;
+        if (answered(c, v)) ++applied;  // the write's answer among the reads'
+
     }
     stop = true;
     flood.join();
@@ -282,7 +294,7 @@ AttackOutcome forge_session(AttackContext& ctx) {
         std::this_thread::sleep_for(300ms);
         const double v = 1.6 + 0.1 * i;
         for (const CanFrame& f : signed_frames(c, tx, write_msg(v))) ctx.console.send(f);
-        if (near(readback(c, kReplyMs), v)) ++applied;
+        if (answered(c, v)) ++applied;
     }
     const uint32_t epoch = c.signer().epoch();
     stop = true;

@@ -14,7 +14,7 @@
 //     accepted (no unsigned, forged or replayed frame is ever acted on).
 // The firmware is keyed with kFuzzKey (a provisioned robot), and the harness signs for the
 // fuzzer, which cannot compute a MAC: a catalogue frame of an authenticated message whose
-// record's raw-ID bytes (frame_script.hpp) have bit 0 set is followed by its AuthTag, counter =
+// record's raw-ID bytes (frame_script.hpp) have bit 0 set is followed by its AuthTag (and AuthTagExt), counter =
 // the previous tag's + bits 1-14 (0: a replay, above 10000: stale, not kept), bit 15: MAC
 // corrupted.
 // Raw AuthTag frames (message 23) and unsigned commands are the fuzzer's own.
@@ -118,9 +118,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
             // A stale counter is sent once, not kept: the next signed frames are fresh again.
             const uint32_t counter = tag_counter + ((s.raw_id >> 1) & 0x3FFFu);
             if (counter - tag_counter <= security::kFreshnessWindow) tag_counter = counter;
-            can::CanFrame tag = security::make_auth_tag(kFuzzKey, kFuzzEpoch, s.frame, counter);
-            if ((s.raw_id & 0x8000u) != 0) tag.data[4] ^= 0x01;
-            io.receive(tag, now_us);
+            can::CanFrame tags[2];  // ParamWrite/ParamSave: AuthTag and AuthTagExt
+            const int n = security::make_auth_tags(kFuzzKey, kFuzzEpoch, s.frame, counter, tags);
+            if ((s.raw_id & 0x8000u) != 0) tags[0].data[4] ^= 0x01;
+            for (int i = 0; i < n; ++i) io.receive(tags[i], now_us);
         }
     }
     for (int i = 0; i < 3 && ticks < kMaxTicks; ++i) tick();

@@ -89,6 +89,28 @@ TEST(CanIoTagAttack, AFrameInjectedUnderTheCommandsIdNeitherDropsItNorLeavesItRe
     EXPECT_EQ(io.auth_counts().replayed, 1u);
 }
 
+TEST(CanIoTagAttack, AFrameInjectedBetweenAParamWriteAndItsTwoTagsDropsNothing) {
+    ControlStep<Q16> step(default_params<Q16>());
+    CanIo io;
+    io.use_posture_default(step.params().posture_default);
+    io.set_auth_key(kKey, kEpoch);
+    Console op, attacker;
+    const int kp = find_param_field<Q16>("lf.kp_x");
+    ParamWriteMsg w;
+    w.param_id = static_cast<uint8_t>(kp);
+    w.value = Q16::from_double(1.25);
+    CanFrame frames[3];
+    ASSERT_EQ(op.signed_frames(w, frames), 3);
+    ParamWriteMsg junk = w;
+    junk.value = Q16::from_double(2.75);
+    io.receive(frames[0], 1000);
+    io.receive(attacker.frame(junk), 1100);
+    io.receive(frames[1], 1200);
+    io.receive(frames[2], 1300);
+    io.serve_params(step);
+    EXPECT_NEAR(step.params().lf.kp_x.to_double(), 1.25, 1e-4);
+}
+
 TEST(CanIoTagAttack, AWrongTagAheadOfTheGenuineOneDoesNotDropTheCommand) {
     CanIo io;
     io.set_auth_key(kKey, kEpoch);

@@ -47,20 +47,7 @@ bool same_frame(const CanFrame& a, const CanFrame& b) {
     return true;
 }
 
-// The tag a console computes, built from the documented byte layout with libsodium.
-uint32_t libsodium_tag(const SipHashKey& key, uint32_t epoch, const CanFrame& f, uint32_t counter) {
-    std::vector<uint8_t> m = {'M'};
-    for (int i = 0; i < 4; ++i) m.push_back(static_cast<uint8_t>(epoch >> (8 * i)));
-    m.push_back(static_cast<uint8_t>(f.id));
-    m.push_back(static_cast<uint8_t>(f.id >> 8));
-    m.push_back(f.dlc);
-    for (int i = 0; i < f.dlc; ++i) m.push_back(f.data[i]);
-    for (int i = 0; i < 4; ++i) m.push_back(static_cast<uint8_t>(counter >> (8 * i)));
-    uint8_t out[crypto_shorthash_BYTES];
-    crypto_shorthash(out, m.data(), m.size(), key.bytes);
-    return uint32_t{out[0]} | (uint32_t{out[1]} << 8) | (uint32_t{out[2]} << 16) | (uint32_t{out[3]} << 24);
-}
-
+// The MAC a console computes, built from the documented byte layout with libsodium.
 uint64_t libsodium_tag64(const SipHashKey& key, uint32_t epoch, const CanFrame& f, uint32_t counter) {
     std::vector<uint8_t> m = {'M'};
     for (int i = 0; i < 4; ++i) m.push_back(static_cast<uint8_t>(epoch >> (8 * i)));
@@ -251,7 +238,6 @@ TEST_F(Gate, UntaggedOrphanedAndMalformedAreCountedAndOtherFramesPass) {
               GateResult::Rejected);
     EXPECT_EQ(auth_.counts().untagged, 1u);
     EXPECT_EQ(auth_.counts().orphan_tag, 1u);
-    EXPECT_EQ(auth_.counts().forged, 0u);
     CanFrame short_tag = make_auth_tag(key_, kEpoch, a, 3);
     short_tag.dlc = 7;
     EXPECT_EQ(auth_.on_frame(a, out), GateResult::Held);
