@@ -56,6 +56,8 @@ void CommandSigner::on_session_tag(uint64_t mac) {
     const bool ours = challenged_ && security::tags_equal64(mac, security::session_mac(key_, nonce_, seen_epoch_, seen_last_));
     const bool boot = accept_boot_ && security::tags_equal64(mac, security::session_mac(key_, 0, seen_epoch_, seen_last_));
     if (ours || boot) trust_session(seen_epoch_, seen_last_);
+    // Over our nonce (answered after our challenge) or the boot's, and still wrong: another key.
+    if (!ours && !boot && challenged_) refused_ = true;
 }
 
 int CommandSigner::tags(const can::CanFrame& command, can::CanFrame (&out)[2]) {

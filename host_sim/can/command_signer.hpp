@@ -39,6 +39,9 @@ public:
     bool wants_challenge() const { return !ready() || epoch_mismatch_; }
 
     bool ready() const { return epoch_ != 0; }
+    // A session came but its tag did not verify with this key (the robot holds another key,
+    // or none): nothing this signer signs would be accepted.
+    bool session_refused() const { return !ready() && refused_; }
     uint32_t epoch() const { return epoch_; }
     uint32_t next_counter() const { return next_; }
 
@@ -53,6 +56,7 @@ private:
     bool accept_boot_ = false;
     uint32_t seen_epoch_ = 0, seen_last_ = 0;  // the latest session frame, not yet verified
     bool seen_ = false;
+    bool refused_ = false;
     bool epoch_mismatch_ = false;
     uint32_t epoch_ = 0;
     uint32_t verified_last_ = 0;

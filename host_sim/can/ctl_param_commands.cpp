@@ -66,7 +66,7 @@ int cmd_param(OperatorConsole& c, const std::string& op, const std::string& name
         ParamWriteMsg w;
         w.param_id = static_cast<uint8_t>(id);
         w.value = Q16::from_double(*value);
-        if (!c.send(w, 2)) return unsigned_command();
+        if (!c.send(w, 2)) return unsigned_command(c.signer().session_refused());
     } else {
         ParamReadMsg r;
         r.param_id = static_cast<uint8_t>(id);
@@ -97,7 +97,7 @@ int cmd_param(OperatorConsole& c, const std::string& op, const std::string& name
 int cmd_param_save(OperatorConsole& c, bool query) {
     ParamSaveMsg m;
     m.query = query;
-    if (!c.send(m, 2)) return unsigned_command();
+    if (!c.send(m, 2)) return unsigned_command(c.signer().session_refused());
     std::optional<ParamSaveResultMsg> res;
     const bool ok = c.pump(kReplyTimeoutMs, [&](const RxResult& r) {
         ParamSaveResultMsg a;

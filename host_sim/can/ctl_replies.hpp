@@ -18,8 +18,14 @@ inline int no_answer(const std::string& what) {
     return 1;
 }
 
-inline int unsigned_command() {
-    std::cerr << "mht_ctl: no FirmwareAuthSession from the firmware: cannot sign the command\n";
+// refused: sessions came, but none verified with this key (the robot holds another, or none).
+inline int unsigned_command(bool refused = false) {
+    if (refused) {
+        std::cerr << "mht_ctl: the firmware's FirmwareAuthSession does not verify with this key (the robot holds "
+                     "another key, or none): cannot sign the command\n";
+    } else {
+        std::cerr << "mht_ctl: no FirmwareAuthSession from the firmware: cannot sign the command\n";
+    }
     return 1;
 }
 

@@ -136,7 +136,12 @@ int cmd_provision(OperatorConsole& c, const security::SipHashKey& key) {
                      state ? auth_state_name(*state) : "no FirmwareAuthErrors");
         return 1;
     }
-    if (!c.send(OperatorHeartbeatMsg{})) return unsigned_command();
+    if (!c.send(OperatorHeartbeatMsg{})) {
+        if (!c.signer().session_refused()) return unsigned_command();
+        std::fprintf(stderr, "mht_ctl: provision: the firmware does not accept this key (it holds another: "
+                             "set the PROVISION strap and reset to replace it)\n");
+        return 1;
+    }
     const uint32_t mine = c.signer().next_counter() - 1;
     const bool accepted = c.pump(kReplyTimeoutMs, [&](const RxResult& r) {
         FirmwareAuthSessionMsg s;
@@ -158,7 +163,7 @@ int cmd_mode(OperatorConsole& c, const std::string& name) {
     else if (name == "follow") m.mode = ModeRequest::Follow;
     else if (name == "reset") m.mode = ModeRequest::Reset;
     else return bad_input("mode " + name + ": expected idle, posture, follow or reset");
-    if (!c.send(m, 2)) return unsigned_command();
+    if (!c.send(m, 2)) return unsigned_command(c.signer().session_refused());
     return cmd_status(c);
 }
 
@@ -185,7 +190,7 @@ int cmd_set(OperatorConsole& c, const Setpoints& s) {
         f.range = Q16::from_double(*s.range);
         f.bearing = Q16::from_double(*s.bearing_deg * d2r);
         f.turn_override = s.turn_override.value_or(0) != 0;
-        if (!c.send(f, 2)) return unsigned_command();
+        if (!c.send(f, 2)) return unsigned_command(c.signer().session_refused());
     }
     if (posture) {
         PostureSetpointMsg p;
@@ -193,7 +198,7 @@ int cmd_set(OperatorConsole& c, const Setpoints& s) {
         p.roll = Q16::from_double(*s.roll_deg * d2r);
         p.height = Q16::from_double(*s.height);
         p.wheel_separation = Q16::from_double(*s.separation);
-        if (!c.send(p, 2)) return unsigned_command();
+        if (!c.send(p, 2)) return unsigned_command(c.signer().session_refused());
     }
     return cmd_status(c);
 }

@@ -66,8 +66,8 @@ fw=$!
 sleep 1
 kctl="$bin/mht_ctl --can vcan0 --key /tmp/robot.key"
 check "a blank flash: unprovisioned, the status says NO_KEY" 0 "auth NO_KEY epoch 1 " -- $kctl status
-check "unprovisioned: a parameter write is refused (no read-back), exit 1" 1 "no ParamReadback" -- $kctl param set lf.kp_x 3.5
-check "unprovisioned: the refusals are counted (no_key)" 0 "no_key [1-9]" -- $kctl status
+check "unprovisioned: no session verifies, so nothing is signed, exit 1" 1 "does not verify with this key" -- $kctl param set lf.kp_x 3.5
+check "unprovisioned: the value is unchanged (the default)" 0 "^lf.kp_x = 0.98" -- $kctl param get lf.kp_x
 check "mht_ctl provision writes the key and the firmware accepts it" 0 "^provisioned: .*0x[0-9A-F]{8}" -- $kctl provision
 check "a signed parameter write is now confirmed by the read-back" 0 "^lf.kp_x = 3.5 1/s \(read back\)" -- $kctl param set lf.kp_x 3.5
 check "param save writes the set in force to flash" 0 "^saved; parameter store: stored, sequence 1$" -- $kctl param save
@@ -80,8 +80,8 @@ sleep 1
 check "after a restart: the key from flash, a new boot epoch" 0 "auth READY epoch 2 " -- $kctl status
 check "after a restart: the saved parameter is in force" 0 "^lf.kp_x = 3.5 " -- $kctl param get lf.kp_x
 check "param store reports the record loaded at boot" 0 "^parameter store: stored, sequence 1$" -- $kctl param store
-check "the development key is refused on this robot, exit 1" 1 "no ParamReadback" -- $ctl param set lf.kp_x 4.5
-check "and counted as forged" 0 "forged [1-9]" -- $kctl status
+check "the development key is refused on this robot (its session does not verify), exit 1" 1 "does not verify with this key" -- $ctl param set lf.kp_x 4.5
+check "and the value is unchanged" 0 "^lf.kp_x = 3.5 " -- $kctl param get lf.kp_x
 kill $fw; wait $fw
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
