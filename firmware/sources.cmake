@@ -31,7 +31,8 @@ set(MHT_IO_SOURCES
     ${MHT_FW}/security/siphash.cpp
     ${MHT_FW}/storage/bank_store.cpp
     ${MHT_FW}/storage/crc32.cpp
-    ${MHT_FW}/storage/record.cpp)
+    ${MHT_FW}/storage/record.cpp
+    ${MHT_FW}/storage/record_log.cpp)
 set(MHT_PARAMS_SOURCES
     ${MHT_FW}/params/param_codec.cpp
     ${MHT_FW}/params/param_store.cpp

@@ -13,7 +13,7 @@ AuthService::Verdict AuthService::filter(const can::CanFrame& frame, can::CanFra
     if (frame.id == security::kKeyProvisionId && key_store_attached_) {
         if (provisioning_.on_frame(frame) == security::ProvisioningStep::Done &&
             provisioning_.result() == security::ProvisionResult::Written) {
-            set_key(provisioning_.key(), epoch_);
+            set_key(provisioning_.key(), provisioning_.epoch());  // the epoch bound to it
         }
         return Verdict::Consumed;
     }
@@ -39,8 +39,9 @@ void AuthService::set_key(const security::SipHashKey& key, uint32_t epoch) {
 }
 
 void AuthService::attach_key_store(const storage::FlashDevice& flash, uint32_t key_sector,
+                                   const uint32_t (&epoch_sectors)[2],
                                    security::ProvisioningCondition condition) {
-    provisioning_ = security::KeyProvisioning(flash, key_sector, condition);
+    provisioning_ = security::KeyProvisioning(flash, key_sector, epoch_sectors, condition);
     key_store_attached_ = true;
 }
 

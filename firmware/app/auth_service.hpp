@@ -32,8 +32,10 @@ public:
     void set_key(const security::SipHashKey& key, uint32_t epoch);
     // The epoch alone (no key in flash yet): a KeyProvision accepted later keys the gate.
     void set_epoch(uint32_t epoch) { epoch_ = epoch; }
-    // Where KeyProvision frames write the key; without a store they are ignored.
+    // Where KeyProvision frames write the key (and the epoch log that binds the next epoch to
+    // it); without a store they are ignored.
     void attach_key_store(const storage::FlashDevice& flash, uint32_t key_sector,
+                          const uint32_t (&epoch_sectors)[2],
                           security::ProvisioningCondition condition);
 
     can::AuthState state() const;

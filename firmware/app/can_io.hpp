@@ -75,8 +75,9 @@ public:
     void set_auth_key(const security::SipHashKey& key, uint32_t epoch) { auth_.set_key(key, epoch); }
     void set_auth_epoch(uint32_t epoch) { auth_.set_epoch(epoch); }
     void attach_key_store(const storage::FlashDevice& flash, uint32_t key_sector,
+                          const uint32_t (&epoch_sectors)[2],
                           security::ProvisioningCondition condition) {
-        auth_.attach_key_store(flash, key_sector, condition);
+        auth_.attach_key_store(flash, key_sector, epoch_sectors, condition);
     }
     can::AuthState auth_state() const { return auth_.state(); }
     const security::AuthCounts& auth_counts() const { return auth_.counts(); }

@@ -5,7 +5,9 @@
 //
 // Outcomes: key present and epoch committed -> Ready; no valid key -> NoKey (every
 // authenticated command refused until provisioned; ESTOP works); epoch not committed (flash
-// failure) -> NoEpoch if a key is present, else NoKey, and nothing is authenticated this boot.
+// failure, or no epoch bound to the key: boot_epoch.hpp) -> NoEpoch if a key is present,
+// else NoKey, and nothing is authenticated this boot. A board that refuses the development
+// key (ProvisioningCondition) finding it in flash boots as NoKey.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +28,8 @@ struct CommandAuthStore {
 struct CommandAuthBoot {
     security::KeyStatus key = security::KeyStatus::Absent;
     security::BootEpochResult epoch{};
+    uint32_t fingerprint = 0;              // the key's, when key == Present
+    bool development_key_refused = false;  // present, but the public key on a board refusing it
 };
 
 CommandAuthBoot boot_command_auth(CanIo& io, const CommandAuthStore& store,

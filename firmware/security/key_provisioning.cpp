@@ -24,7 +24,18 @@ ProvisioningStep KeyProvisioning::on_frame(const can::CanFrame& frame) {
     const uint32_t fp = uint32_t{frame.data[3]} | (uint32_t{frame.data[4]} << 8) |
                         (uint32_t{frame.data[5]} << 16) | (uint32_t{frame.data[6]} << 24);
     if (fp != key_fingerprint(key_)) return ProvisioningStep::BadFingerprint;
+    if (written_) {
+        result_ = ProvisionResult::RefusedOncePerBoot;
+        return ProvisioningStep::Done;
+    }
     result_ = provision_key(flash_, sector_, key_, condition_);
+    if (result_ == ProvisionResult::Written) {
+        written_ = true;
+        if (has_epoch_log_) {
+            const BootEpochResult e = bind_epoch_to_key(flash_, epoch_sectors_, fp);
+            epoch_ = e.ok() ? e.epoch : 0u;
+        }
+    }
     return ProvisioningStep::Done;
 }
 

@@ -48,9 +48,14 @@ KeyStatus load_key(const storage::FlashDevice& flash, uint32_t sector, SipHashKe
 ProvisionResult provision_key(const storage::FlashDevice& flash, uint32_t sector,
                               const SipHashKey& key, ProvisioningCondition condition) {
     if (weak(key)) return ProvisionResult::RefusedWeakKey;
+    if (condition.refuse_development_key && key_fingerprint(key) == kDevelopmentKeyFingerprint) {
+        return ProvisionResult::RefusedDevelopmentKey;
+    }
     SipHashKey existing{};
-    if (load_key(flash, sector, existing) == KeyStatus::Present && !condition.physical_override) {
-        return ProvisionResult::RefusedKeyPresent;
+    const KeyStatus there = load_key(flash, sector, existing);
+    if (there != KeyStatus::Absent && !condition.physical_override) {
+        return there == KeyStatus::Present ? ProvisionResult::RefusedKeyPresent
+                                           : ProvisionResult::RefusedCorruptKey;
     }
     uint8_t payload[kKeyPayloadBytes];
     for (uint32_t i = 0; i < kSipHashKeyBytes; ++i) payload[i] = key.bytes[i];

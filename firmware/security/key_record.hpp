@@ -8,12 +8,18 @@
 // key (KeyStatus::Corrupt), which counts as "no key" and may be provisioned again.
 //
 // Provisioning (the rule provision_key() enforces):
-//   - no valid key present: a key may be written (first provisioning at the factory, or after
-//     a torn write);
-//   - a valid key present: refused, unless the physical condition holds - on the board the
-//     PROVISION strap (a jumper pulling a GPIO low, read once at reset, so it cannot be
-//     asserted over the bus), or a debugger on SWD, which can rewrite flash anyway.
-// An all-zero or all-0xFF key is refused (an unwritten buffer, not a secret).
+//   - key sector blank (never provisioned): a key may be written (first provisioning);
+//   - a valid key, or a record that is there but not valid (torn write, changed cells):
+//     refused unless the physical condition holds - on the board the PROVISION strap (SW2
+//     held at reset, read once, so it cannot be asserted over the bus), or a debugger on SWD,
+//     which can rewrite flash anyway. A corrupt record counts as absent only with the strap:
+//     otherwise whoever could corrupt it (a glitch, a torn rotation) could install a key;
+//   - at most one write per boot (KeyProvisioning): a strapped boot installs one key, and a
+//     bus attacker cannot replace it later in the same boot.
+// An all-zero or all-0xFF key is refused (an unwritten buffer, not a secret), and so is the
+// public development key (host_sim/can/command_key.hpp) on a board that says so
+// (ProvisioningCondition::refuse_development_key: the K64F); boot_command_auth() also leaves
+// the gate unkeyed when such a board finds it in flash.
 // The key travels over CAN only in provisioning, in three KeyProvision frames assembled by
 // KeyProvisioning (key_provisioning.hpp); rotation is a new key with the strap set.
 #pragma once
@@ -32,6 +38,10 @@ inline constexpr uint32_t kKeyPayloadBytes = kSipHashKeyBytes + 4;
 // Low 32 bits of SipHash-2-4(key, "K").
 uint32_t key_fingerprint(const SipHashKey& key);
 
+// key_fingerprint() of the public development key "mht-dev-key-sim!"
+// (tests/firmware/security/key_record_test.cpp checks it against host_sim's kDevelopmentKey).
+inline constexpr uint32_t kDevelopmentKeyFingerprint = 0x5C1100B3u;
+
 enum class KeyStatus : uint8_t {
     Present = 0,
     Absent = 1,   // sector blank: never provisioned
@@ -42,6 +52,7 @@ KeyStatus load_key(const storage::FlashDevice& flash, uint32_t sector, SipHashKe
 
 struct ProvisioningCondition {
     bool physical_override = false;  // PROVISION strap set at reset (or a debugger attached)
+    bool refuse_development_key = false;  // a real robot: never keyed with the public key
 };
 
 enum class ProvisionResult : uint8_t {
@@ -49,6 +60,9 @@ enum class ProvisionResult : uint8_t {
     RefusedKeyPresent = 1,  // a valid key is there and the physical condition does not hold
     RefusedWeakKey = 2,     // all 0x00 or all 0xFF
     FlashError = 3,
+    RefusedCorruptKey = 4,      // a record is there but not valid, and no strap
+    RefusedDevelopmentKey = 5,  // the public development key, on a board that refuses it
+    RefusedOncePerBoot = 6,     // a key was already written this boot (KeyProvisioning)
 };
 
 ProvisionResult provision_key(const storage::FlashDevice& flash, uint32_t sector,

@@ -57,10 +57,19 @@ FlashResult write_record(const FlashDevice& flash, uint32_t sector, const Record
     if (r != FlashResult::Ok) return r;
     r = blank_check(flash, sector);
     if (r != FlashResult::Ok) return r;
+    return append_record(flash, sector_address(sector), header, payload);
+}
 
-    const uint32_t base = sector_address(sector);
+FlashResult append_record(const FlashDevice& flash, uint32_t base, const RecordHeader& header,
+                          const uint8_t* payload) {
+    if (base % kPhraseBytes != 0) return FlashResult::Misaligned;
+    if (header.length > kRecordMaxPayload ||
+        base % kSectorBytes + record_bytes(header.length) > kSectorBytes) {
+        return FlashResult::OutOfRange;
+    }
     uint8_t head[kRecordHeaderBytes];
     encode_header(header, head);
+    FlashResult r = FlashResult::Ok;
     for (uint32_t off = 0; off < kRecordHeaderBytes; off += kPhraseBytes) {
         r = flash_program(flash, base + off, &head[off]);
         if (r != FlashResult::Ok) return r;
@@ -84,7 +93,8 @@ FlashResult write_record(const FlashDevice& flash, uint32_t sector, const Record
     // Read back through the same checks a boot applies (and a CRC over what the cells hold).
     RecordHeader back{};
     uint8_t none[1];
-    const RecordStatus s = read_record(flash, sector, header.magic, header.version, back, none, 0);
+    const RecordStatus s = read_record_at(flash, base, header.magic, header.version,
+                                          header.version, back, none, 0);
     return s == RecordStatus::Valid && back.sequence == header.sequence ? FlashResult::Ok
                                                                          : FlashResult::DeviceError;
 }
@@ -92,7 +102,13 @@ FlashResult write_record(const FlashDevice& flash, uint32_t sector, const Record
 RecordStatus read_record(const FlashDevice& flash, uint32_t sector, uint32_t magic,
                          uint16_t oldest_version, uint16_t newest_version, RecordHeader& header,
                          uint8_t* payload, uint32_t capacity) {
-    const uint32_t base = sector_address(sector);
+    return read_record_at(flash, sector_address(sector), magic, oldest_version, newest_version,
+                          header, payload, capacity);
+}
+
+RecordStatus read_record_at(const FlashDevice& flash, uint32_t base, uint32_t magic,
+                            uint16_t oldest_version, uint16_t newest_version, RecordHeader& header,
+                            uint8_t* payload, uint32_t capacity) {
     uint8_t head[kRecordHeaderBytes];
     if (flash_read(flash, base, head, kRecordHeaderBytes) != FlashResult::Ok) {
         return RecordStatus::ReadError;
@@ -105,7 +121,9 @@ RecordStatus read_record(const FlashDevice& flash, uint32_t sector, uint32_t mag
     h.length = get_u16(&head[10]);
     if (h.magic != magic) return RecordStatus::BadMagic;
     if (h.version < oldest_version || h.version > newest_version) return RecordStatus::BadVersion;
-    if (h.length > kRecordMaxPayload) return RecordStatus::BadLength;
+    if (h.length > kRecordMaxPayload || base % kSectorBytes + record_bytes(h.length) > kSectorBytes) {
+        return RecordStatus::BadLength;
+    }
 
     uint8_t commit[kRecordCommitBytes];
     if (flash_read(flash, base + record_commit_offset(h.length), commit, kRecordCommitBytes) !=

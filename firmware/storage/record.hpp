@@ -1,5 +1,6 @@
 // One committed record in one flash sector: the unit both the parameter banks and the key
-// record are stored in.
+// record are stored in (one record at the sector base), and the boot-epoch log (records
+// appended one after another in a sector, record_log.hpp).
 //
 // Layout (little-endian, every part phrase-aligned, sector base = offset 0):
 //   0   magic     u32   what the record is (kParamMagic, kKeyMagic, kEpochMagic)
@@ -62,6 +63,11 @@ constexpr uint32_t record_commit_offset(uint32_t length) {
     return kRecordHeaderBytes + round_up_to_phrase(length);
 }
 
+// Bytes a record of `length` payload bytes occupies, commit phrase included.
+constexpr uint32_t record_bytes(uint32_t length) {
+    return record_commit_offset(length) + kRecordCommitBytes;
+}
+
 // Number of flash operations write_record performs: 1 erase + phrase programs.
 constexpr uint32_t record_operation_count(uint32_t length) {
     return 1u + (record_commit_offset(length) + kRecordCommitBytes) / kPhraseBytes;
@@ -72,12 +78,23 @@ constexpr uint32_t record_operation_count(uint32_t length) {
 FlashResult write_record(const FlashDevice& flash, uint32_t sector, const RecordHeader& header,
                          const uint8_t* payload);
 
+// Writes the record at `base` (phrase-aligned, inside one sector) without erasing: the
+// phrases there must be erased (a log appending into a sector, record_log.hpp). Same write
+// order and read-back as write_record.
+FlashResult append_record(const FlashDevice& flash, uint32_t base, const RecordHeader& header,
+                          const uint8_t* payload);
+
 // Reads and checks the record in `sector`, of a payload version in [oldest_version,
 // newest_version] (a reader that still reads older formats). On Valid, `header` holds its header
 // and the first min(length, capacity) payload bytes are in `payload` (the CRC covers all).
 RecordStatus read_record(const FlashDevice& flash, uint32_t sector, uint32_t magic,
                          uint16_t oldest_version, uint16_t newest_version, RecordHeader& header,
                          uint8_t* payload, uint32_t capacity);
+
+// The same for a record starting at flash address `base` (inside one sector).
+RecordStatus read_record_at(const FlashDevice& flash, uint32_t base, uint32_t magic,
+                            uint16_t oldest_version, uint16_t newest_version, RecordHeader& header,
+                            uint8_t* payload, uint32_t capacity);
 
 // The same for exactly one version.
 inline RecordStatus read_record(const FlashDevice& flash, uint32_t sector, uint32_t magic,

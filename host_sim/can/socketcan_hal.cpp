@@ -127,7 +127,7 @@ BoardConfig board_config() {
 void board_booted(const AppBootReport& r) {
     if (!r.flash) return;
     static const char* const key_status[] = {"present", "absent (unprovisioned: commands refused until provisioned)",
-                                             "corrupt (treated as absent)"};
+                                             "corrupt (provisioning needs the strap)"};
     std::fprintf(stderr, "mht_fw_host: flash %s: key %s, boot epoch %s%u\n", g_config.flash_path.c_str(),
                  key_status[static_cast<int>(r.auth.key)], r.auth.epoch.ok() ? "" : "NOT committed, ",
                  r.auth.epoch.epoch);

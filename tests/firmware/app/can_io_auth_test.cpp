@@ -315,6 +315,9 @@ TEST_F(CanIoProvisioning, OverCanAtFirstBootThenEveryBootLoadsItWithANewEpoch) {
 
         provision(io, kKey, 1000);
         EXPECT_EQ(io.auth_state(), AuthState::Ready);
+        // Provisioning committed the next epoch, bound to the key (FirmwareAuthSession says so).
+        first_epoch += 1;
+        op.epoch = first_epoch;
         op.command(io, request(ModeRequest::Posture), 2000);
         io.fill_inputs(in, 2000);
         EXPECT_EQ(in.command.mode_request, ModeRequest::Posture);
@@ -359,7 +362,7 @@ TEST_F(CanIoProvisioning, OverCanAtFirstBootThenEveryBootLoadsItWithANewEpoch) {
         EXPECT_EQ(in.command.mode_request, ModeRequest::None);  // the old key no longer works
         Console other;
         other.key = kOtherKey;
-        other.epoch = boot.epoch.epoch;
+        other.epoch = boot.epoch.epoch + 1;  // the epoch provisioning bound to the new key
         other.counter = 1;
         other.command(io, request(ModeRequest::Follow), 2000);
         io.fill_inputs(in, 2000);

@@ -284,15 +284,50 @@ TEST_F(KeyStore, ProvisionOnceThenRefuseOverwriteUnlessPhysical) {
     EXPECT_EQ(provision_key(emu_->device(), kKeySector, zeros, {true}), ProvisionResult::RefusedWeakKey);
 }
 
-TEST_F(KeyStore, CorruptKeyRecordIsNoKeyAndMayBeProvisionedAgain) {
+// Issue 18 item 9: whoever can corrupt the key record (a glitch, a torn rotation) must not
+// be able to install a key over the bus: a corrupt record counts as absent only with the strap.
+TEST_F(KeyStore, CorruptKeyRecordMayBeProvisionedAgainOnlyWithTheStrap) {
     ASSERT_EQ(provision_key(emu_->device(), kKeySector, key_from(21), {}), ProvisionResult::Written);
     std::vector<uint8_t> img = emu_->image();
     img[storage::sector_address(kKeySector) + storage::kRecordHeaderBytes + 3] ^= 0x04;  // a key bit
     emu_->load_image(img);
     SipHashKey k{};
     EXPECT_EQ(load_key(emu_->device(), kKeySector, k), KeyStatus::Corrupt);
-    EXPECT_EQ(provision_key(emu_->device(), kKeySector, key_from(22), {}), ProvisionResult::Written);
+    const uint64_t ops = emu_->operations();
+    EXPECT_EQ(provision_key(emu_->device(), kKeySector, key_from(22), {}), ProvisionResult::RefusedCorruptKey);
+    EXPECT_EQ(emu_->operations(), ops);  // flash untouched
+    EXPECT_EQ(load_key(emu_->device(), kKeySector, k), KeyStatus::Corrupt);
+    EXPECT_EQ(provision_key(emu_->device(), kKeySector, key_from(22), {true}), ProvisionResult::Written);
     EXPECT_EQ(load_key(emu_->device(), kKeySector, k), KeyStatus::Present);
+}
+
+// Item 9: a board that refuses the public development key never writes it, strap or not.
+TEST_F(KeyStore, DevelopmentKeyRefusedOnABoardThatSaysSo) {
+    const SipHashKey dev{{'m', 'h', 't', '-', 'd', 'e', 'v', '-', 'k', 'e', 'y', '-', 's', 'i', 'm', '!'}};
+    EXPECT_EQ(key_fingerprint(dev), kDevelopmentKeyFingerprint);
+    EXPECT_EQ(provision_key(emu_->device(), kKeySector, dev, {true, true}),
+              ProvisionResult::RefusedDevelopmentKey);
+    SipHashKey k{};
+    EXPECT_EQ(load_key(emu_->device(), kKeySector, k), KeyStatus::Absent);
+    EXPECT_EQ(provision_key(emu_->device(), kKeySector, dev, {false, false}), ProvisionResult::Written);
+}
+
+// Item 9: one key per (strapped) boot: a bus attacker cannot replace the key the owner just
+// installed with the strap set.
+TEST_F(KeyStore, OneProvisioningPerBootEvenWithTheStrap) {
+    const uint32_t epochs[2] = {0, 1};
+    KeyProvisioning prov(emu_->device(), kKeySector, epochs, {true});
+    CanFrame owner[3], attacker[3];
+    KeyProvisioning::make_frames(key_from(61), owner);
+    KeyProvisioning::make_frames(key_from(62), attacker);
+    for (const CanFrame& f : owner) prov.on_frame(f);
+    EXPECT_EQ(prov.result(), ProvisionResult::Written);
+    EXPECT_EQ(prov.epoch(), 1u);  // the first epoch, bound to the owner's key
+    for (const CanFrame& f : attacker) prov.on_frame(f);
+    EXPECT_EQ(prov.result(), ProvisionResult::RefusedOncePerBoot);
+    SipHashKey k{};
+    ASSERT_EQ(load_key(emu_->device(), kKeySector, k), KeyStatus::Present);
+    EXPECT_EQ(key_fingerprint(k), key_fingerprint(key_from(61)));
 }
 
 TEST_F(KeyStore, PowerCutDuringProvisioningNeverYieldsAWrongKey) {
@@ -312,9 +347,10 @@ TEST_F(KeyStore, PowerCutDuringProvisioningNeverYieldsAWrongKey) {
             if (s == KeyStatus::Present) {
                 EXPECT_EQ(key_fingerprint(k), key_fingerprint(key));
             }
-            // Whatever the cut left, provisioning can be done again.
+            // Whatever the cut left, provisioning can be done again (a torn record: with the strap).
             if (s != KeyStatus::Present) {
-                EXPECT_EQ(provision_key(emu_->device(), kKeySector, key, {}), ProvisionResult::Written);
+                EXPECT_EQ(provision_key(emu_->device(), kKeySector, key, {s == KeyStatus::Corrupt}),
+                          ProvisionResult::Written);
             }
             ++cuts;
         }

@@ -84,7 +84,9 @@ TEST(FtfeContract, KeyRecordAndBootEpochSaveAndLoad) {
                   security::ProvisionResult::Written);
         EXPECT_EQ(security::provision_key(f.device(), kKeySector, key, {}),
                   security::ProvisionResult::RefusedKeyPresent);
-        const security::BootEpochResult e = security::advance_boot_epoch(f.device(), kEpochSectors);
+        // Provisioning binds the first epoch to the key (key_provisioning.hpp).
+        const security::BootEpochResult e = security::bind_epoch_to_key(
+            f.device(), kEpochSectors, security::key_fingerprint(key));
         ASSERT_TRUE(e.ok());
         EXPECT_EQ(e.epoch, 1u);
         image = f.image();
@@ -94,7 +96,8 @@ TEST(FtfeContract, KeyRecordAndBootEpochSaveAndLoad) {
         security::SipHashKey loaded{};
         ASSERT_EQ(security::load_key(f.device(), kKeySector, loaded), security::KeyStatus::Present);
         EXPECT_EQ(std::memcmp(loaded.bytes, key.bytes, sizeof key.bytes), 0);
-        const security::BootEpochResult e = security::advance_boot_epoch(f.device(), kEpochSectors);
+        const security::BootEpochResult e = security::advance_boot_epoch(
+            f.device(), kEpochSectors, {true, security::key_fingerprint(loaded)});
         ASSERT_TRUE(e.ok());
         EXPECT_EQ(e.epoch, boot);
         image = f.image();
@@ -187,8 +190,14 @@ TEST(FtfeContract, PowerCutWhileProvisioningLeavesNoKeyOrTheWholeKey) {
                 ++present;
                 continue;
             }
-            // A torn key counts as none: provisioning again needs no strap.
-            ASSERT_EQ(security::provision_key(rebooted.device(), kKeySector, key, {}),
+            // A torn key counts as none only with the strap (issue 18 item 9); a cut before
+            // anything was programmed leaves the sector blank (or torn-erased: blank to a read).
+            const bool strap_needed = s == security::KeyStatus::Corrupt;
+            if (strap_needed) {
+                EXPECT_EQ(security::provision_key(rebooted.device(), kKeySector, key, {}),
+                          security::ProvisionResult::RefusedCorruptKey);
+            }
+            ASSERT_EQ(security::provision_key(rebooted.device(), kKeySector, key, {strap_needed}),
                       security::ProvisionResult::Written)
                 << op << " " << p;
             ASSERT_EQ(security::load_key(rebooted.device(), kKeySector, loaded),
