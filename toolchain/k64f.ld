@@ -2,9 +2,11 @@
  *   SRAM_L 64 KiB  0x1FFF0000..0x1FFFFFFF (code bus)
  *   SRAM_U 192 KiB 0x20000000..0x2002FFFF (system bus)
  * No access may straddle 0x20000000, so every section lives in one half.
- * .data and .bss go to SRAM_U; the stack sits at the top of SRAM_L, growing down, so an
- * overflow runs off the bottom of SRAM into unmapped memory and faults instead of
- * overwriting data.
+ * .data and .bss go to SRAM_U; the stack sits at the bottom of SRAM_L, growing down, so an
+ * overflow runs off the bottom of SRAM (0x1FFF0000; nothing is mapped below it) and faults
+ * instead of overwriting data or running silently through unused SRAM_L
+ * (tests/target/check_stack_guard.sh). .noinit (the fault record, toolchain/fault_record.hpp)
+ * sits right above the stack and is neither loaded nor zeroed, so it survives a reset.
  * 0x400..0x40F is the flash configuration field: only .flash_config may be placed there.
  * 0x410..0x41F stays erased: OpenOCD's kinetis driver writes the FCF on its own (fcf_source
  * protection) and, on parts with 256-bit flash, reports an error for a write that starts
@@ -83,11 +85,17 @@ SECTIONS
         _ebss = .;
     } > SRAM_U
 
-    .stack (ORIGIN(SRAM_L) + LENGTH(SRAM_L) - STACK_SIZE) (NOLOAD) :
+    .stack (ORIGIN(SRAM_L)) (NOLOAD) :
     {
         _sstack = .;
         . = . + STACK_SIZE;
         _estack = .;
+    } > SRAM_L
+
+    .noinit (NOLOAD) :
+    {
+        . = ALIGN(4);
+        *(.noinit .noinit.*)
     } > SRAM_L
 
     /DISCARD/ :
@@ -102,5 +110,5 @@ ASSERT(ORIGIN(FLASH_STORAGE) == 0xFB000 && LENGTH(FLASH_STORAGE) == 5 * 4096,
        "FLASH_STORAGE must match kStorageBase/kStorageSectors in hal/k64f/ftfe_flash.hpp")
 ASSERT(ORIGIN(FLASH_STORAGE) >= 0x80000, "FLASH_STORAGE must lie in program flash block 1")
 ASSERT(ORIGIN(FLASH) + LENGTH(FLASH) == ORIGIN(FLASH_STORAGE), "FLASH ends where storage starts")
-ASSERT(_estack == 0x20000000, "stack top at the end of SRAM_L")
+ASSERT(_sstack == ORIGIN(SRAM_L), "stack at the bottom of SRAM_L: an overflow must fault")
 ASSERT(SIZEOF(.ARM.exidx) == 0, "unwind tables present: something was built with exceptions")

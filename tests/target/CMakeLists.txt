@@ -13,6 +13,9 @@ if(MHT_TARGET STREQUAL "k64f")
     # SRAM 0x1FFF0000..0x20030000, flash 0..1 MiB.
     add_test(NAME k64f_vector_table
              COMMAND ${here}/check_vector_table.sh ${fw} 0x1FFF0000 0x20030000 0x100000)
+    # A stack overflow faults: the stack starts at the bottom of SRAM_L (issue 18 item 13).
+    add_test(NAME k64f_stack_overflow_faults
+             COMMAND ${here}/check_stack_guard.sh ${fw} 0x1FFF0000)
     # The whole image, libc and libgcc included: no allocation, exceptions or unwinder.
     add_test(NAME k64f_links_no_allocation
              COMMAND ${PROJECT_SOURCE_DIR}/tests/check_no_allocation.sh ${fw})
@@ -24,7 +27,7 @@ if(MHT_TARGET STREQUAL "k64f")
     add_test(NAME k64f_floating_point_check_rejects_probe
              COMMAND sh -c "${here}/check_no_floating_point.sh $<TARGET_FILE:fp_probe>; test $? -eq 1")
     set_tests_properties(k64f_flash_config_unsecured k64f_flash_config_check_rejects_bad_fields
-                         k64f_vector_table k64f_links_no_allocation
+                         k64f_vector_table k64f_stack_overflow_faults k64f_links_no_allocation
                          k64f_image_has_no_floating_point k64f_floating_point_check_rejects_probe
                          PROPERTIES LABELS target)
     return()
