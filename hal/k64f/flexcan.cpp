@@ -45,17 +45,34 @@ void unpack(uint32_t word, uint8_t* b) {
     b[3] = static_cast<uint8_t>(word);
 }
 
+// A TX mailbox may take a frame: inactive (sent, or never used), or its frame was aborted.
+bool tx_mailbox_free(uint32_t code) { return code == kCanCodeTxInactive || code == kCanCodeTxAbort; }
+
+void abort_pending_tx(FlexCan& c) {
+    for (uint32_t mb = kFirstTxMailbox; mb <= kLastMailbox; ++mb) {
+        if (can_cs_code_of(c.MB[mb].CS) != kCanCodeTxData) continue;
+        // With MCR.AEN the controller aborts it (CODE reads ABORT) or, if it was already on
+        // the wire and got through, completes it (TX_INACTIVE); either way the MB is free.
+        c.MB[mb].CS = can_cs_code(kCanCodeTxAbort);
+        ++counters.tx_aborted;
+    }
+}
+
 }  // namespace
 
 bool can_init() {
     sim().SCGC6 = sim().SCGC6 | kScgc6FlexCan0;
     sim().SCGC5 = sim().SCGC5 | kScgc5PortB;
     port_b().PCR[kTxPin] = port_pcr_mux(kCanAlt);
-    port_b().PCR[kRxPin] = port_pcr_mux(kCanAlt);
+    // Pull-up on RX: without a transceiver (or with it unpowered) the input floats, and a
+    // floating RX is read as traffic and errors; pulled up it reads recessive (idle bus).
+    port_b().PCR[kRxPin] = port_pcr_mux(kCanAlt) | kPortPcrPe | kPortPcrPs;
 
     FlexCan& c = can0();
-    // The clock source may only change while the module is disabled.
+    // The clock source may only change in disable mode, which the module has entered only
+    // once it acknowledges (LPMACK); writing CLKSRC before that is ignored or corrupts it.
     c.MCR = c.MCR | kCanMcrMdis;
+    if (!wait_until([&] { return (c.MCR & kCanMcrLpmAck) != 0; })) return false;
     c.CTRL1 = kCanCtrl1ClkSrcBus;
     c.MCR = c.MCR & ~kCanMcrMdis;
     if (!wait_until([&] { return (c.MCR & kCanMcrLpmAck) == 0; })) return false;
@@ -66,8 +83,9 @@ bool can_init() {
     c.MCR = c.MCR | kCanMcrFrz | kCanMcrHalt;
     if (!wait_until([&] { return (c.MCR & kCanMcrFrzAck) != 0; })) return false;
 
-    // Rx FIFO, no self reception, 16 mailboxes, filter format A, legacy (global) masks.
-    c.MCR = kCanMcrFrz | kCanMcrHalt | kCanMcrRfen | kCanMcrSrxDis | kCanMcrSupv |
+    // Rx FIFO, no self reception, 16 mailboxes, filter format A, legacy (global) masks, and
+    // transmit abort (can_bus_off() aborts frames a dead bus left pending).
+    c.MCR = kCanMcrFrz | kCanMcrHalt | kCanMcrRfen | kCanMcrSrxDis | kCanMcrSupv | kCanMcrAen |
             can_mcr_maxmb(kLastMailbox);
     c.CTRL1 = can_ctrl1_presdiv(kPrescaler - 1) | can_ctrl1_rjw(kResyncJumpTq - 1) |
               can_ctrl1_pseg1(kPhaseSeg1Tq - 1) | can_ctrl1_pseg2(kPhaseSeg2Tq - 1) |
@@ -78,9 +96,17 @@ bool can_init() {
 
     // Accept every standard data frame: filters say RTR = 0, IDE = 0; the mask compares only
     // those two bits, so every 11-bit ID passes.
-    volatile uint32_t* filters = can0_fifo_filters();
+    Reg32* filters = can0_fifo_filters();
     for (uint32_t i = 0; i < 8; ++i) filters[i] = 0;
-    c.RXFGMASK = kCanFifoFilterRtr | kCanFifoFilterIde;
+    // The mask registers are RAM-backed: undefined after power-up, untouched by soft reset.
+    // Which one applies to which FIFO filter element depends on the configuration, so every
+    // one gets the same "compare RTR and IDE only" mask (in the MB format those are not ID
+    // bits either: an Rx MB would accept every ID too).
+    constexpr uint32_t kAcceptAllStandard = kCanFifoFilterRtr | kCanFifoFilterIde;
+    c.RXMGMASK = kAcceptAllStandard;
+    c.RX14MASK = kAcceptAllStandard;
+    c.RX15MASK = kAcceptAllStandard;
+    c.RXFGMASK = kAcceptAllStandard;
 
     for (uint32_t mb = kFirstTxMailbox; mb <= kLastMailbox; ++mb) {
         c.MB[mb].CS = can_cs_code(kCanCodeTxInactive);
@@ -112,7 +138,7 @@ bool can_receive(CanFrame& frame) {
     frame.dlc = static_cast<uint8_t>(dlc > 8 ? 8 : dlc);
     unpack(c.MB[0].WORD0, &frame.data[0]);
     unpack(c.MB[0].WORD1, &frame.data[4]);
-    (void)c.TIMER;
+    touch(c.TIMER);
     c.IFLAG1 = kCanIflag1FifoAvailable | kCanIflag1FifoWarning;
     ++counters.received;
     return true;
@@ -126,7 +152,7 @@ bool can_send(const CanFrame& frame) {
     FlexCan& c = can0();
     for (uint32_t mb = kFirstTxMailbox; mb <= kLastMailbox; ++mb) {
         CanMessageBuffer& box = c.MB[mb];
-        if (can_cs_code_of(box.CS) != kCanCodeTxInactive) continue;
+        if (!tx_mailbox_free(can_cs_code_of(box.CS))) continue;
         c.IFLAG1 = 1u << mb;
         box.ID = can_id_std(frame.id);
         box.WORD0 = pack(&frame.data[0]);
@@ -141,13 +167,18 @@ bool can_send(const CanFrame& frame) {
 
 bool can_bus_off() {
     FlexCan& c = can0();
-    const uint32_t esr1 = c.ESR1;
+    const uint32_t esr1 = c.ESR1;  // also clears ACKERR
     const bool entered = (esr1 & kCanEsr1BoffInt) != 0;
     if (entered) {
         c.ESR1 = kCanEsr1BoffInt;  // write 1 to clear; the other flags are not touched
         ++counters.bus_off_events;
     }
-    return entered || (esr1 & kCanEsr1FltConfBusOffBit) != 0;
+    const bool bus_off = entered || (esr1 & kCanEsr1FltConfBusOffBit) != 0;
+    // Frames still pending from an earlier tick while nobody ACKs (or the node is error
+    // passive or bus-off) are stale: abort them, so this tick's fresh frames get the
+    // mailboxes instead of queueing behind old ones.
+    if (bus_off || (esr1 & (kCanEsr1AckErr | kCanEsr1FltConfMask)) != 0) abort_pending_tx(c);
+    return bus_off;
 }
 
 CanCounters can_counters() { return counters; }

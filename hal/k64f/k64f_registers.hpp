@@ -7,29 +7,31 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "hal/k64f/register_cell.hpp"
+
 namespace mht::k64f {
 
 // ---- SIM: system integration module, 0x40047000 (RM ch. 12) ----
 struct Sim {
-    volatile uint32_t SOPT1;  // 0x0000
-    volatile uint32_t SOPT1CFG;
+    Reg32 SOPT1;  // 0x0000
+    Reg32 SOPT1CFG;
     uint32_t reserved_0[1023];
-    volatile uint32_t SOPT2;  // 0x1004
+    Reg32 SOPT2;  // 0x1004
     uint32_t reserved_1;
-    volatile uint32_t SOPT4;  // 0x100C
-    volatile uint32_t SOPT5;
+    Reg32 SOPT4;  // 0x100C
+    Reg32 SOPT5;
     uint32_t reserved_2;
-    volatile uint32_t SOPT7;  // 0x1018
+    Reg32 SOPT7;  // 0x1018
     uint32_t reserved_3[2];
-    volatile uint32_t SDID;   // 0x1024
-    volatile uint32_t SCGC1;  // 0x1028
-    volatile uint32_t SCGC2;
-    volatile uint32_t SCGC3;
-    volatile uint32_t SCGC4;  // 0x1034
-    volatile uint32_t SCGC5;  // 0x1038: port clock gates
-    volatile uint32_t SCGC6;  // 0x103C: FlexCAN0, PIT, FTF clock gates
-    volatile uint32_t SCGC7;
-    volatile uint32_t CLKDIV1;  // 0x1044: core/bus/FlexBus/flash dividers
+    Reg32 SDID;   // 0x1024
+    Reg32 SCGC1;  // 0x1028
+    Reg32 SCGC2;
+    Reg32 SCGC3;
+    Reg32 SCGC4;  // 0x1034
+    Reg32 SCGC5;  // 0x1038: port clock gates
+    Reg32 SCGC6;  // 0x103C: FlexCAN0, PIT, FTF clock gates
+    Reg32 SCGC7;
+    Reg32 CLKDIV1;  // 0x1044: core/bus/FlexBus/flash dividers
 };
 static_assert(offsetof(Sim, SOPT2) == 0x1004, "SIM layout");
 static_assert(offsetof(Sim, SCGC5) == 0x1038, "SIM layout");
@@ -115,13 +117,13 @@ constexpr uint16_t kWdogRefreshKey2 = 0xB480u;
 
 // ---- PIT: periodic interrupt timer, 0x40037000 (RM ch. 40); clocked by the bus clock ----
 struct PitChannel {
-    volatile uint32_t LDVAL;  // reload
-    volatile uint32_t CVAL;   // counts down
-    volatile uint32_t TCTRL;  // TEN [0], TIE [1], CHN [2] (chain to the previous channel)
-    volatile uint32_t TFLG;   // TIF [0], write 1 to clear
+    Reg32 LDVAL;  // reload
+    Reg32 CVAL;   // counts down
+    Reg32 TCTRL;  // TEN [0], TIE [1], CHN [2] (chain to the previous channel)
+    Reg32 TFLG;   // TIF [0], write 1 to clear
 };
 struct Pit {
-    volatile uint32_t MCR;  // MDIS [1], FRZ [0]
+    Reg32 MCR;  // MDIS [1], FRZ [0]
     uint32_t reserved_0[63];
     PitChannel CH[4];       // 0x100 + 0x10 n
 };
@@ -136,58 +138,60 @@ constexpr uint32_t kPitTflgTif = 1u << 0;
 
 // ---- PORT: pin control, PORTA 0x40049000 + 0x1000 n (RM ch. 11) ----
 struct Port {
-    volatile uint32_t PCR[32];  // MUX [10:8]
-    volatile uint32_t GPCLR;
-    volatile uint32_t GPCHR;
+    Reg32 PCR[32];  // MUX [10:8]
+    Reg32 GPCLR;
+    Reg32 GPCHR;
     uint32_t reserved_0[6];
-    volatile uint32_t ISFR;  // 0xA0
+    Reg32 ISFR;  // 0xA0
 };
 static_assert(offsetof(Port, ISFR) == 0xA0, "PORT layout");
 
 constexpr uint32_t port_pcr_mux(uint32_t alt) { return (alt & 7u) << 8; }
+constexpr uint32_t kPortPcrPe = 1u << 1;  // pull enable
+constexpr uint32_t kPortPcrPs = 1u << 0;  // pull select: 1 = pull-up
 
 // ---- GPIO, PTA 0x400FF000 + 0x40 n (RM ch. 55) ----
 struct Gpio {
-    volatile uint32_t PDOR;
-    volatile uint32_t PSOR;  // set
-    volatile uint32_t PCOR;  // clear
-    volatile uint32_t PTOR;  // toggle
-    volatile uint32_t PDIR;
-    volatile uint32_t PDDR;  // 1 = output
+    Reg32 PDOR;
+    Reg32 PSOR;  // set
+    Reg32 PCOR;  // clear
+    Reg32 PTOR;  // toggle
+    Reg32 PDIR;
+    Reg32 PDDR;  // 1 = output
 };
 static_assert(offsetof(Gpio, PDDR) == 0x14, "GPIO layout");
 
 // ---- FlexCAN0, 0x40024000 (RM ch. 50); 16 message buffers ----
 struct CanMessageBuffer {
-    volatile uint32_t CS;     // CODE [27:24], SRR [22], IDE [21], RTR [20], DLC [19:16], TIME [15:0]
-    volatile uint32_t ID;     // standard ID in [28:18]
-    volatile uint32_t WORD0;  // data bytes 0..3, byte 0 in [31:24]
-    volatile uint32_t WORD1;  // data bytes 4..7
+    Reg32 CS;     // CODE [27:24], SRR [22], IDE [21], RTR [20], DLC [19:16], TIME [15:0]
+    Reg32 ID;     // standard ID in [28:18]
+    Reg32 WORD0;  // data bytes 0..3, byte 0 in [31:24]
+    Reg32 WORD1;  // data bytes 4..7
 };
 struct FlexCan {
-    volatile uint32_t MCR;       // 0x00
-    volatile uint32_t CTRL1;     // 0x04
-    volatile uint32_t TIMER;     // 0x08
+    Reg32 MCR;       // 0x00
+    Reg32 CTRL1;     // 0x04
+    Reg32 TIMER;     // 0x08
     uint32_t reserved_0;
-    volatile uint32_t RXMGMASK;  // 0x10
-    volatile uint32_t RX14MASK;
-    volatile uint32_t RX15MASK;
-    volatile uint32_t ECR;       // 0x1C error counters
-    volatile uint32_t ESR1;      // 0x20 FLTCONF [5:4]
+    Reg32 RXMGMASK;  // 0x10
+    Reg32 RX14MASK;
+    Reg32 RX15MASK;
+    Reg32 ECR;       // 0x1C error counters
+    Reg32 ESR1;      // 0x20 FLTCONF [5:4]
     uint32_t reserved_1;
-    volatile uint32_t IMASK1;    // 0x28
+    Reg32 IMASK1;    // 0x28
     uint32_t reserved_2;
-    volatile uint32_t IFLAG1;    // 0x30 write 1 to clear
-    volatile uint32_t CTRL2;     // 0x34 RFFN [27:24]
-    volatile uint32_t ESR2;
+    Reg32 IFLAG1;    // 0x30 write 1 to clear
+    Reg32 CTRL2;     // 0x34 RFFN [27:24]
+    Reg32 ESR2;
     uint32_t reserved_3[2];
-    volatile uint32_t CRCR;      // 0x44
-    volatile uint32_t RXFGMASK;  // 0x48 Rx FIFO global mask
-    volatile uint32_t RXFIR;     // 0x4C
+    Reg32 CRCR;      // 0x44
+    Reg32 RXFGMASK;  // 0x48 Rx FIFO global mask
+    Reg32 RXFIR;     // 0x4C
     uint32_t reserved_4[12];
     CanMessageBuffer MB[16];     // 0x80
     uint32_t reserved_5[448];
-    volatile uint32_t RXIMR[16];  // 0x880
+    Reg32 RXIMR[16];  // 0x880
 };
 static_assert(offsetof(FlexCan, ESR1) == 0x20, "FlexCAN layout");
 static_assert(offsetof(FlexCan, IFLAG1) == 0x30, "FlexCAN layout");
@@ -205,6 +209,7 @@ constexpr uint32_t kCanMcrFrzAck = 1u << 24;
 constexpr uint32_t kCanMcrSupv = 1u << 23;
 constexpr uint32_t kCanMcrLpmAck = 1u << 20;
 constexpr uint32_t kCanMcrSrxDis = 1u << 17;  // do not receive our own frames
+constexpr uint32_t kCanMcrAen = 1u << 12;     // abort enable: CODE = ABORT aborts a pending TX
 constexpr uint32_t can_mcr_maxmb(uint32_t last) { return last & 0x7Fu; }
 
 constexpr uint32_t can_ctrl1_presdiv(uint32_t v) { return v << 24; }
@@ -217,6 +222,8 @@ constexpr uint32_t can_ctrl1_propseg(uint32_t v) { return v; }
 constexpr uint32_t kCanEsr1FltConfMask = 3u << 4;  // 00 active, 01 passive, 1x bus off
 constexpr uint32_t kCanEsr1FltConfBusOffBit = 2u << 4;
 constexpr uint32_t kCanEsr1BoffInt = 1u << 2;  // entered bus-off since cleared (write 1 to clear)
+constexpr uint32_t kCanEsr1FltConfPassive = 1u << 4;  // error passive (FLTCONF = 01)
+constexpr uint32_t kCanEsr1AckErr = 1u << 13;  // a transmitted frame got no ACK (cleared by the read)
 constexpr uint32_t kCanCtrl1BoffRec = 1u << 6;  // 1 = automatic bus-off recovery disabled
 
 constexpr uint32_t kCanIflag1FifoAvailable = 1u << 5;
@@ -235,6 +242,7 @@ constexpr uint32_t can_id_std_of(uint32_t reg) { return (reg >> 18) & 0x7FFu; }
 constexpr uint32_t kCanCodeRxInactive = 0x0u;
 constexpr uint32_t kCanCodeTxInactive = 0x8u;
 constexpr uint32_t kCanCodeTxData = 0xCu;  // transmit once, then back to TxInactive
+constexpr uint32_t kCanCodeTxAbort = 0x9u;  // written: abort the pending frame; read: aborted
 
 // Rx FIFO ID filter table (format A, one ID per element) in the MB6..7 area: RTR [31],
 // IDE [30], standard ID [29:19].
@@ -242,19 +250,36 @@ constexpr uint32_t kCanFifoFilterRtr = 1u << 31;
 constexpr uint32_t kCanFifoFilterIde = 1u << 30;
 
 // ---- Peripheral instances ----
+#ifdef MHT_K64F_REGISTER_MODEL
+// Host tests of the drivers define these over their models (register_cell.hpp).
+Sim& sim();
+Pit& pit();
+Port& port_b();
+Port& port_c();
+Port& port_e();
+Gpio& gpio_b();
+Gpio& gpio_c();
+Gpio& gpio_e();
+FlexCan& can0();
+Mcg& mcg();
+Wdog& wdog();
+#else
 inline Sim& sim() { return *reinterpret_cast<Sim*>(0x40047000u); }
 inline Mcg& mcg() { return *reinterpret_cast<Mcg*>(0x40064000u); }
 inline Wdog& wdog() { return *reinterpret_cast<Wdog*>(0x40052000u); }
 inline Pit& pit() { return *reinterpret_cast<Pit*>(0x40037000u); }
 inline Port& port_b() { return *reinterpret_cast<Port*>(0x4004A000u); }
+inline Port& port_c() { return *reinterpret_cast<Port*>(0x4004B000u); }
 inline Port& port_e() { return *reinterpret_cast<Port*>(0x4004D000u); }
 inline Gpio& gpio_b() { return *reinterpret_cast<Gpio*>(0x400FF040u); }
+inline Gpio& gpio_c() { return *reinterpret_cast<Gpio*>(0x400FF080u); }
 inline Gpio& gpio_e() { return *reinterpret_cast<Gpio*>(0x400FF100u); }
 inline FlexCan& can0() { return *reinterpret_cast<FlexCan*>(0x40024000u); }
-// Rx FIFO filter table: 8 elements at MB6 (offset 0xE0).
-inline volatile uint32_t* can0_fifo_filters() {
-    return reinterpret_cast<volatile uint32_t*>(0x400240E0u);  // CAN0 base 0x40024000 + 0xE0
-}
+#endif
+
+// Rx FIFO filter table: 8 elements in the MB6..7 area (CAN0 base + 0xE0).
+inline Reg32* can0_fifo_filters() { return &can0().MB[6].CS; }
+static_assert(offsetof(FlexCan, MB) + 6 * sizeof(CanMessageBuffer) == 0xE0, "filter table at 0xE0");
 
 // ---- Flash configuration field, 0x400..0x40F (RM 29.3.1) ----
 // Loaded by the flash controller at every reset. FSEC = 0xFE is "unsecured, mass erase
@@ -324,9 +349,9 @@ inline const volatile uint8_t* flash_storage() {
 // Its cache and prefetch buffers may hold flash contents from before an erase or a program:
 // invalidated after every FTFE command so reads see the new bytes.
 struct Fmc {
-    volatile uint32_t PFAPR;   // 0x00
-    volatile uint32_t PFB0CR;  // 0x04
-    volatile uint32_t PFB1CR;  // 0x08
+    Reg32 PFAPR;   // 0x00
+    Reg32 PFB0CR;  // 0x04
+    Reg32 PFB1CR;  // 0x08
 };
 static_assert(offsetof(Fmc, PFB0CR) == 0x04, "FMC layout");
 constexpr uint32_t kFmcPfb0crCinvWay = 0xFu << 20;  // invalidate all four cache ways

@@ -8,6 +8,9 @@ namespace mht::k64f {
 void pit_init(uint32_t control_rate_hz) {
     sim().SCGC6 = sim().SCGC6 | kScgc6Pit;
     Pit& p = pit();
+    // Errata e7914: a write to PIT_MCR within two bus clocks of ungating the PIT clock is
+    // ignored (the PIT stays disabled); a read of PIT_MCR first gives those two clocks.
+    touch(p.MCR);
     p.MCR = kPitMcrFrz;  // MDIS = 0 enables the module; FRZ stops it under the debugger
 
     PitChannel& microseconds = p.CH[2];
