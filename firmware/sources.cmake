@@ -40,6 +40,7 @@ set(MHT_PARAMS_SOURCES
 set(MHT_APP_SOURCES
     ${MHT_FW}/app/app.cpp
     ${MHT_FW}/app/auth_service.cpp
+    ${MHT_FW}/app/boot_report.cpp
     ${MHT_FW}/app/can_io.cpp
     ${MHT_FW}/app/command_auth_boot.cpp
     ${MHT_FW}/app/control_step.cpp

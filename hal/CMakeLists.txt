@@ -30,13 +30,16 @@ if(MHT_TARGET STREQUAL "k64f")
     set(MHT_LINKER_SCRIPT ${MHT_TOOLCHAIN_DIR}/k64f.ld CACHE INTERNAL "")
     add_library(mht_startup OBJECT
         ${MHT_TOOLCHAIN_DIR}/k64f_startup.cpp
-        ${MHT_TOOLCHAIN_DIR}/cortex_m4_runtime.cpp)
+        ${MHT_TOOLCHAIN_DIR}/cortex_m4_runtime.cpp
+        ${MHT_TOOLCHAIN_DIR}/fault_record.cpp)
     add_library(mht_hal STATIC
         k64f/hal_k64f.cpp
+        k64f/boot_reset.cpp
         k64f/clock.cpp
         k64f/flexcan.cpp
         k64f/ftfe_flash.cpp
         k64f/pit_timer.cpp
+        k64f/provision_strap.cpp
         k64f/rgb_led.cpp
         k64f/watchdog.cpp)
     target_link_libraries(mht_startup PRIVATE mht_board_rules)
@@ -48,7 +51,8 @@ elseif(MHT_TARGET STREQUAL "qemu_m4")
     set(MHT_LINKER_SCRIPT ${MHT_TOOLCHAIN_DIR}/qemu_m4.ld CACHE INTERNAL "")
     add_library(mht_startup OBJECT
         ${MHT_TOOLCHAIN_DIR}/qemu_m4_startup.cpp
-        ${MHT_TOOLCHAIN_DIR}/cortex_m4_runtime.cpp)
+        ${MHT_TOOLCHAIN_DIR}/cortex_m4_runtime.cpp
+        ${MHT_TOOLCHAIN_DIR}/fault_record.cpp)
     add_library(mht_hal STATIC
         qemu_m4/hal_qemu.cpp
         qemu_m4/semihosting.cpp)

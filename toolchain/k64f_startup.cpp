@@ -10,11 +10,12 @@
 #include "hal/k64f/watchdog.hpp"
 #include "toolchain/armv7m.hpp"
 #include "toolchain/cortex_m4_runtime.hpp"
+#include "toolchain/fault_record.hpp"
 #include "toolchain/vector_table.hpp"
 
 namespace {
 
-// Every unexpected exception or interrupt stops here; the watchdog then resets the chip.
+// Every other unexpected exception or interrupt stops here; the watchdog then resets the chip.
 [[noreturn]] void halt() {
     for (;;) {
     }
@@ -35,8 +36,14 @@ extern "C" {
 }
 
 void Default_Handler() { halt(); }
-void NMI_Handler() __attribute__((weak, alias("Default_Handler")));
-void HardFault_Handler() __attribute__((weak, alias("Default_Handler")));
+// NMI (SW3 on the FRDM-K64F drives the NMI pin) and HardFault (every fault: the configurable
+// ones are not enabled, so they escalate): recorded for the next boot, then an immediate reset
+// (toolchain/fault_record.hpp), not a silent wait for the watchdog.
+[[noreturn]] void mht_on_fault(const uint32_t* frame, uint32_t kind) {
+    mht::runtime::record_fault(static_cast<mht::runtime::FaultKind>(kind),
+                               mht::runtime::stacked_pc(frame));
+    mht::runtime::system_reset();
+}
 void MemManage_Handler() __attribute__((weak, alias("Default_Handler")));
 void BusFault_Handler() __attribute__((weak, alias("Default_Handler")));
 void UsageFault_Handler() __attribute__((weak, alias("Default_Handler")));

@@ -64,6 +64,13 @@ SECTIONS
         _ebss = .;
     } > RAM
 
+    /* The fault record (toolchain/fault_record.hpp): neither loaded nor zeroed. */
+    .noinit (NOLOAD) :
+    {
+        . = ALIGN(4);
+        *(.noinit .noinit.*)
+    } > RAM
+
     .stack (ORIGIN(RAM) + LENGTH(RAM) - STACK_SIZE) (NOLOAD) :
     {
         _sstack = .;

@@ -6,6 +6,7 @@
 #include "hal/qemu_m4/semihosting.hpp"
 #include "toolchain/armv7m.hpp"
 #include "toolchain/cortex_m4_runtime.hpp"
+#include "toolchain/fault_record.hpp"
 #include "toolchain/vector_table.hpp"
 
 namespace {
@@ -32,8 +33,14 @@ extern "C" {
     mht::qemu_m4::exit(main());
 }
 
-void NMI_Handler() { fault("NMI"); }
-void HardFault_Handler() { fault("HardFault"); }
+// NMI and HardFault are recorded (toolchain/fault_record.hpp) before the program exits, or,
+// when the program asked for it, the machine is reset so the next boot can report them.
+[[noreturn]] void mht_on_fault(const uint32_t* frame, uint32_t kind) {
+    mht::runtime::record_fault(static_cast<mht::runtime::FaultKind>(kind),
+                               mht::runtime::stacked_pc(frame));
+    if (mht::runtime::g_reset_on_fault) mht::runtime::system_reset();
+    fault(kind == static_cast<uint32_t>(mht::runtime::FaultKind::Nmi) ? "NMI" : "HardFault");
+}
 void MemManage_Handler() { fault("MemManage"); }
 void BusFault_Handler() { fault("BusFault"); }
 void UsageFault_Handler() { fault("UsageFault"); }

@@ -33,6 +33,8 @@ void App::boot() {
         const CommandAuthStore store{*flash, kKeySector, {1, 2}};
         report.auth = boot_command_auth(io_, store, config.provisioning);
         report.params = io_.boot_param_store(*flash, kParamLayout, step_);
+        io_.set_boot_report(make_boot_report(config.reset, report.auth,
+                                             config.provisioning.physical_override));
     } else if (config.ram_key) {
         io_.set_auth_key(config.key, config.epoch);
     }

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "firmware/app/boot_report.hpp"
 #include "firmware/app/command_auth_boot.hpp"
 #include "firmware/security/key_provisioning.hpp"
 #include "firmware/security/siphash.hpp"
@@ -18,8 +19,11 @@ struct BoardConfig {
     bool ram_key = false;
     security::SipHashKey key{};
     uint32_t epoch = 0;
-    // KeyProvision over an existing key (the PROVISION strap).
-    security::ProvisioningCondition provisioning{false};
+    // KeyProvision over an existing or corrupt key (the PROVISION strap), and whether the
+    // board refuses the public development key (key_record.hpp).
+    security::ProvisioningCondition provisioning{false, false};
+    // The last reset's reason (FirmwareBootReport; boards with flash send it).
+    BootReset reset{};
     // Every report every tick (lockstep HIL: the plant records mode and telemetry per tick).
     bool report_every_tick = false;
     // Send FirmwareStatus (IDLE) and FirmwareAuthSession at boot: "I am listening", and what

@@ -57,6 +57,7 @@ public:
     int make_frames(const StepOutputs<Q16>& out, uint32_t loop_time_us, can::CanFrame* frames, int capacity);
 
     void make_boot_status(can::CanFrame& frame) { schedule_.make_boot_status(tx_, frame); }
+    void set_boot_report(const can::FirmwareBootReportMsg& m) { schedule_.set_boot_report(m); }
     bool take_tick_marker() { return sensors_.take_tick_marker(); }
 
     // The CAN controller's state, once per tick before fill_inputs() (K64F FlexCAN ESR1,

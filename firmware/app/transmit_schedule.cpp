@@ -28,6 +28,9 @@ int TransmitSchedule::make_frames(const StepOutputs<Q16>& out, uint32_t loop_tim
     if (status_due && room()) tx.encode(s.rx_errors.report(), frames[n++]);
     if (status_due && room()) s.auth.make_errors(tx, frames[n++]);
     if (status_due && room()) s.auth.make_session(tx, frames[n++]);
+    if (has_boot_report_ && tick_ % kBootReportPeriodTicks == kBootReportPhase && room()) {
+        tx.encode(boot_report_, frames[n++]);
+    }
     if (telemetry_due) {
         const Telemetry<Q16>& t = out.telemetry;
         can::TelemetryFollowMsg f;

@@ -1,5 +1,5 @@
 // The transmit schedule: a tick's StepOutputs become frames. Status, rx errors, auth errors
-// and the auth session every status period (100 ms), telemetry (follow, motion, posture, then
+// and the auth session every status period (100 ms), the boot report (when set) every 1 s, telemetry (follow, motion, posture, then
 // each leg's rate commands FL..RR) every telemetry period (20 ms), then the four voltage
 // frames, FL..RR, last, so a lockstep plant can take JointVoltageCmd_RR as "this tick is
 // complete". Lockstep HIL: every report every tick.
@@ -38,7 +38,18 @@ public:
     // A FirmwareStatus frame (mode IDLE, no fault) sent at boot: "I am listening".
     void make_boot_status(can::CanTransmitter& tx, can::CanFrame& frame);
 
+    // FirmwareBootReport from now on, every kBootReportPeriodTicks (boot_report.hpp), on a
+    // tick with neither status nor telemetry frames.
+    static constexpr uint32_t kBootReportPeriodTicks = 100;  // 1000 ms
+    static constexpr uint32_t kBootReportPhase = 5;
+    void set_boot_report(const can::FirmwareBootReportMsg& m) {
+        boot_report_ = m;
+        has_boot_report_ = true;
+    }
+
 private:
+    can::FirmwareBootReportMsg boot_report_{};
+    bool has_boot_report_ = false;
     bool report_every_tick_ = false;
     uint32_t tick_ = 0;
     uint8_t status_sequence_ = 0;

@@ -59,10 +59,11 @@ enum class Kind : uint8_t {
     TelemetryMotion = 23,
     TelemetryPosture = 24,
     TelemetryRateCmd = 25,
+    FirmwareBootReport = 26,
 };
-inline constexpr int kKindCount = 26;
-inline constexpr int kMessageCount = 38;
-inline constexpr int kSignalCount = 92;
+inline constexpr int kKindCount = 27;
+inline constexpr int kMessageCount = 39;
+inline constexpr int kSignalCount = 97;
 inline constexpr int kMaxSignalsPerMessage = 8;
 
 // CAN IDs by frame name.
@@ -98,6 +99,7 @@ inline constexpr uint16_t FirmwareStatus = 0x400;
 inline constexpr uint16_t FirmwareRxErrors = 0x401;
 inline constexpr uint16_t FirmwareAuthErrors = 0x402;
 inline constexpr uint16_t FirmwareAuthSession = 0x403;
+inline constexpr uint16_t FirmwareBootReport = 0x408;
 inline constexpr uint16_t TelemetryFollow = 0x410;
 inline constexpr uint16_t TelemetryMotion = 0x411;
 inline constexpr uint16_t TelemetryPosture = 0x412;
@@ -202,6 +204,11 @@ inline constexpr SignalSpec kSignals[kSignalCount] = {
     {"rate_cmd_hip", "rad/s", 0, 16, true, SignalType::Q16, -32768, 32767, 549755814, 23, 1048576000, 36, 0},
     {"rate_cmd_knee", "rad/s", 16, 16, true, SignalType::Q16, -32768, 32767, 549755814, 23, 1048576000, 36, 0},
     {"rate_cmd_wheel", "rad/s", 32, 16, true, SignalType::Q16, -32768, 32767, 549755814, 23, 1048576000, 36, 0},
+    {"reset_reason", "1", 0, 4, false, SignalType::Enum, 0, 7, 0, 0, 0, 0, 0},
+    {"key_state", "1", 4, 3, false, SignalType::Enum, 0, 3, 0, 0, 0, 0, 0},
+    {"provision_strap", "1", 7, 1, false, SignalType::Bool, 0, 1, 0, 0, 0, 0, 0},
+    {"key_fingerprint", "1", 8, 32, true, SignalType::Integer, -2147483647 - 1, 2147483647, 0, 0, 0, 0, 0},
+    {"fault_pc", "1", 40, 24, false, SignalType::Integer, 0, 16777215, 0, 0, 0, 0, 0},
 };
 
 // Sorted by CAN ID. name, id, dlc, e2e, feeds watchdog, authenticated, period ms (0 = event),
@@ -238,6 +245,7 @@ inline constexpr MessageSpec kMessages[kMessageCount] = {
     {"FirmwareRxErrors", 0x401, 8, false, false, false, 100, 19, 0, MessageClass::Report, 0, 0x0080, 61, 6},
     {"FirmwareAuthErrors", 0x402, 8, false, false, false, 100, 20, 0, MessageClass::Report, 0, 0x0080, 67, 7},
     {"FirmwareAuthSession", 0x403, 8, false, false, false, 100, 21, 0, MessageClass::Report, 0, 0x0080, 74, 2},
+    {"FirmwareBootReport", 0x408, 8, false, false, false, 1000, 26, 0, MessageClass::Report, 0, 0x0080, 92, 5},
     {"TelemetryFollow", 0x410, 8, false, false, false, 20, 22, 0, MessageClass::Report, 0, 0x0080, 76, 4},
     {"TelemetryMotion", 0x411, 8, false, false, false, 20, 23, 0, MessageClass::Report, 0, 0x0080, 80, 4},
     {"TelemetryPosture", 0x412, 8, false, false, false, 20, 24, 0, MessageClass::Report, 0, 0x0080, 84, 5},
@@ -248,8 +256,8 @@ inline constexpr MessageSpec kMessages[kMessageCount] = {
 };
 
 // Index in kMessages of each kind's first instance, and its number of instances.
-inline constexpr uint8_t kKindFirstMessage[kKindCount] = {0, 1, 5, 9, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34};
-inline constexpr uint8_t kKindInstanceCount[kKindCount] = {1, 4, 4, 4, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 4};
+inline constexpr uint8_t kKindFirstMessage[kKindCount] = {0, 1, 5, 9, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 32, 33, 34, 35, 31};
+inline constexpr uint8_t kKindInstanceCount[kKindCount] = {1, 4, 4, 4, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 4, 1};
 
 static_assert(static_cast<int>(::mht::ModeRequest::Idle) == 1, "catalogue enum ModeRequest differs from the C++ enum");
 static_assert(static_cast<int>(::mht::ModeRequest::Posture) == 2, "catalogue enum ModeRequest differs from the C++ enum");
@@ -305,6 +313,34 @@ enum class AuthState : uint8_t {
 static_assert(static_cast<int>(AuthState::NoKey) == 0, "catalogue enum AuthState differs from the C++ enum");
 static_assert(static_cast<int>(AuthState::Ready) == 1, "catalogue enum AuthState differs from the C++ enum");
 static_assert(static_cast<int>(AuthState::NoEpoch) == 2, "catalogue enum AuthState differs from the C++ enum");
+enum class ResetReason : uint8_t {
+    PowerOn = 0,
+    Pin = 1,
+    Watchdog = 2,
+    Lockup = 3,
+    Software = 4,
+    Nmi = 5,
+    HardFault = 6,
+    Other = 7,
+};
+static_assert(static_cast<int>(ResetReason::PowerOn) == 0, "catalogue enum ResetReason differs from the C++ enum");
+static_assert(static_cast<int>(ResetReason::Pin) == 1, "catalogue enum ResetReason differs from the C++ enum");
+static_assert(static_cast<int>(ResetReason::Watchdog) == 2, "catalogue enum ResetReason differs from the C++ enum");
+static_assert(static_cast<int>(ResetReason::Lockup) == 3, "catalogue enum ResetReason differs from the C++ enum");
+static_assert(static_cast<int>(ResetReason::Software) == 4, "catalogue enum ResetReason differs from the C++ enum");
+static_assert(static_cast<int>(ResetReason::Nmi) == 5, "catalogue enum ResetReason differs from the C++ enum");
+static_assert(static_cast<int>(ResetReason::HardFault) == 6, "catalogue enum ResetReason differs from the C++ enum");
+static_assert(static_cast<int>(ResetReason::Other) == 7, "catalogue enum ResetReason differs from the C++ enum");
+enum class KeyState : uint8_t {
+    Absent = 0,
+    Present = 1,
+    Corrupt = 2,
+    DevelopmentRefused = 3,
+};
+static_assert(static_cast<int>(KeyState::Absent) == 0, "catalogue enum KeyState differs from the C++ enum");
+static_assert(static_cast<int>(KeyState::Present) == 1, "catalogue enum KeyState differs from the C++ enum");
+static_assert(static_cast<int>(KeyState::Corrupt) == 2, "catalogue enum KeyState differs from the C++ enum");
+static_assert(static_cast<int>(KeyState::DevelopmentRefused) == 3, "catalogue enum KeyState differs from the C++ enum");
 
 // One value per signal of a message, in catalogue order: Q16 raw for Q16 signals,
 // the integer itself otherwise.
@@ -877,8 +913,35 @@ constexpr void unpack(const SignalValues& v, TelemetryRateCmdMsg& m) {
     m.rate_cmd[2] = Q16::from_raw(v.value[2]);
 }
 
+// FirmwareBootReport: How this boot began and which command key it runs with: the reason of the last reset (a fault handler's record kept across the reset, else the reset controller), and the installed key's fingerprint, so an operator can check the robot has the key they provisioned without the key being sent.
+struct FirmwareBootReportMsg {
+    ResetReason reset_reason{};  // 1, PowerOn (or none known), Pin (reset button), Watchdog, Lockup (a fault inside a fault handler: a stack overflow), Software, Nmi, HardFault (fault_pc holds where), Other
+    KeyState key_state{};  // 1, Absent (never provisioned), Present, Corrupt (provisioning needs the strap), DevelopmentRefused (the public development key, refused on this board)
+    bool provision_strap{};  // 1, the PROVISION strap was set at reset
+    int32_t key_fingerprint{};  // 1, key_fingerprint() of the installed key (0 when none): a bit pattern, read it as u32
+    uint32_t fault_pc{};  // 1, the faulting instruction's address (low 24 bits) for Nmi/HardFault, else 0
+};
+template <>
+struct KindOf<FirmwareBootReportMsg> {
+    static constexpr Kind value = Kind::FirmwareBootReport;
+};
+constexpr void pack(const FirmwareBootReportMsg& m, SignalValues& v) {
+    v.value[0] = static_cast<int32_t>(m.reset_reason);
+    v.value[1] = static_cast<int32_t>(m.key_state);
+    v.value[2] = m.provision_strap ? 1 : 0;
+    v.value[3] = static_cast<int32_t>(m.key_fingerprint);
+    v.value[4] = static_cast<int32_t>(m.fault_pc);
+}
+constexpr void unpack(const SignalValues& v, FirmwareBootReportMsg& m) {
+    m.reset_reason = static_cast<ResetReason>(v.value[0]);
+    m.key_state = static_cast<KeyState>(v.value[1]);
+    m.provision_strap = v.value[2] != 0;
+    m.key_fingerprint = static_cast<int32_t>(v.value[3]);
+    m.fault_pc = static_cast<uint32_t>(v.value[4]);
+}
+
 // X-macro over every message struct, for code that must handle each kind.
-#define MHT_CAN_FOR_EACH_MSG(X) X(EstopMsg) X(JointVoltageCmdMsg) X(JointAnglesMsg) X(JointRatesMsg) X(ImuGyroMsg) X(ImuAccelMsg) X(LeaderMeasurementMsg) X(ModeRequestMsg) X(OperatorHeartbeatMsg) X(FormationSetpointMsg) X(PostureSetpointMsg) X(ParamWriteMsg) X(ParamReadMsg) X(ParamReadbackMsg) X(ParamSaveMsg) X(ParamSaveResultMsg) X(AuthTagMsg) X(KeyProvisionMsg) X(FirmwareStatusMsg) X(FirmwareRxErrorsMsg) X(FirmwareAuthErrorsMsg) X(FirmwareAuthSessionMsg) X(TelemetryFollowMsg) X(TelemetryMotionMsg) X(TelemetryPostureMsg) X(TelemetryRateCmdMsg)
+#define MHT_CAN_FOR_EACH_MSG(X) X(EstopMsg) X(JointVoltageCmdMsg) X(JointAnglesMsg) X(JointRatesMsg) X(ImuGyroMsg) X(ImuAccelMsg) X(LeaderMeasurementMsg) X(ModeRequestMsg) X(OperatorHeartbeatMsg) X(FormationSetpointMsg) X(PostureSetpointMsg) X(ParamWriteMsg) X(ParamReadMsg) X(ParamReadbackMsg) X(ParamSaveMsg) X(ParamSaveResultMsg) X(AuthTagMsg) X(KeyProvisionMsg) X(FirmwareStatusMsg) X(FirmwareRxErrorsMsg) X(FirmwareAuthErrorsMsg) X(FirmwareAuthSessionMsg) X(TelemetryFollowMsg) X(TelemetryMotionMsg) X(TelemetryPostureMsg) X(TelemetryRateCmdMsg) X(FirmwareBootReportMsg)
 
 }  // namespace mht::can
 // clang-format on

@@ -9,12 +9,16 @@
 #include "firmware/app/board.hpp"
 #include "firmware/core/modes.hpp"
 #include "firmware/core/time_units.hpp"
+#include "hal/k64f/boot_reset.hpp"
 #include "hal/k64f/clock.hpp"
 #include "hal/k64f/flexcan.hpp"
 #include "hal/k64f/ftfe_flash.hpp"
+#include "hal/k64f/k64f_registers.hpp"
 #include "hal/k64f/pit_timer.hpp"
+#include "hal/k64f/provision_strap.hpp"
 #include "hal/k64f/rgb_led.hpp"
 #include "hal/k64f/watchdog.hpp"
+#include "toolchain/fault_record.hpp"
 
 namespace mht {
 namespace {
@@ -36,16 +40,23 @@ struct BoardState {
     // cppcheck-suppress unusedStructMember ; read through flash() below, set at init
     storage::FlashDevice flash{};
     AppBootReport boot{};  // the boot outcome, for a debugger (also reported on CAN)
+    bool strap = false;    // PROVISION strap, read once in init()
+    BootReset reset{};
 };
 BoardState board;
 
 }  // namespace
 
-// No PROVISION strap GPIO yet: the physical override is off, so KeyProvision over CAN can
-// write a key only while none is valid (first provisioning); rotation needs SWD (erase the
-// key sector, then provision again) - firmware/security/README.md "K64F". The epoch erase at
-// boot (up to ~115 ms) runs under the 100 ms watchdog: ftfe_flash.cpp feeds it while it waits.
-BoardConfig board_config() { return BoardConfig{}; }
+// The PROVISION strap (SW2 held at reset, provision_strap.hpp) allows one key over a present
+// or corrupt one; the public development key is refused; the last reset's reason from the
+// fault record and the RCM (boot_reset.hpp) - firmware/security/README.md "K64F". A sector
+// erase at boot (up to ~115 ms) runs under the 100 ms watchdog: ftfe_flash.cpp feeds it.
+BoardConfig board_config() {
+    BoardConfig c;
+    c.provisioning = security::ProvisioningCondition{board.strap, true};
+    c.reset = board.reset;
+    return c;
+}
 void board_booted(const AppBootReport& report) { board.boot = report; }
 
 }  // namespace mht
@@ -53,6 +64,9 @@ void board_booted(const AppBootReport& report) { board.boot = report; }
 namespace mht::hal {
 
 void init() {
+    // Before anything can fault again: the previous run's fault record and reset status.
+    board.reset = k64f::boot_reset(k64f::rcm().SRS0, k64f::rcm().SRS1, runtime::take_fault_record());
+    board.strap = k64f::provision_strap_set();
     if (!k64f::clock_init_120mhz()) {
         // Without the PLL every rate is wrong: stop here and let the watchdog reset us.
         for (;;) {

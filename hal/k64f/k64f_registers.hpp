@@ -39,6 +39,7 @@ static_assert(offsetof(Sim, SCGC6) == 0x103C, "SIM layout");
 static_assert(offsetof(Sim, CLKDIV1) == 0x1044, "SIM layout");
 
 constexpr uint32_t kScgc5PortB = 1u << 10;
+constexpr uint32_t kScgc5PortC = 1u << 11;
 constexpr uint32_t kScgc5PortE = 1u << 13;
 constexpr uint32_t kScgc6FlexCan0 = 1u << 4;
 constexpr uint32_t kScgc6Pit = 1u << 23;
@@ -114,6 +115,19 @@ constexpr uint16_t kWdogUnlockKey1 = 0xC520u;
 constexpr uint16_t kWdogUnlockKey2 = 0xD928u;
 constexpr uint16_t kWdogRefreshKey1 = 0xA602u;
 constexpr uint16_t kWdogRefreshKey2 = 0xB480u;
+
+// ---- RCM: reset control module, 0x4007F000 (RM ch. 14); 8-bit registers ----
+struct Rcm {
+    volatile uint8_t SRS0;  // 0x00 system reset status 0 (the sources of the last reset)
+    volatile uint8_t SRS1;  // 0x01 system reset status 1
+};
+static_assert(offsetof(Rcm, SRS1) == 0x01, "RCM layout");
+constexpr uint8_t kRcmSrs0Lvd = 1u << 1;   // low-voltage detect (also set at power-on)
+constexpr uint8_t kRcmSrs0Wdog = 1u << 5;  // watchdog timeout
+constexpr uint8_t kRcmSrs0Pin = 1u << 6;   // the RESET pin (the board's reset button)
+constexpr uint8_t kRcmSrs0Por = 1u << 7;   // power-on
+constexpr uint8_t kRcmSrs1Lockup = 1u << 1;  // the core locked up (a fault while faulting)
+constexpr uint8_t kRcmSrs1Sw = 1u << 2;      // AIRCR.SYSRESETREQ (the fault handlers' reset)
 
 // ---- PIT: periodic interrupt timer, 0x40037000 (RM ch. 40); clocked by the bus clock ----
 struct PitChannel {
@@ -263,7 +277,9 @@ Gpio& gpio_e();
 FlexCan& can0();
 Mcg& mcg();
 Wdog& wdog();
+Rcm& rcm();
 #else
+inline Rcm& rcm() { return *reinterpret_cast<Rcm*>(0x4007F000u); }
 inline Sim& sim() { return *reinterpret_cast<Sim*>(0x40047000u); }
 inline Mcg& mcg() { return *reinterpret_cast<Mcg*>(0x40064000u); }
 inline Wdog& wdog() { return *reinterpret_cast<Wdog*>(0x40052000u); }

@@ -66,6 +66,12 @@ mht_qemu_program(qemu_hal_timing qemu_hal_timing.cpp)
 add_test(NAME qemu_hal_timing
          COMMAND ${here}/run_qemu.sh --icount --timeout 60 $<TARGET_FILE:qemu_hal_timing>)
 
+# A forced HardFault is recorded in no-init RAM, the machine resets, and the next boot
+# reports kind and PC (issue 18 item 14).
+mht_qemu_program(qemu_fault_record qemu_fault_record.cpp)
+add_test(NAME qemu_fault_recorded_across_reset
+         COMMAND ${here}/run_qemu.sh --timeout 30 $<TARGET_FILE:qemu_fault_record>)
+
 # The App on the QEMU HAL with a silent bus: IDLE, zero voltages, one step per tick.
 mht_qemu_program(qemu_app_loop qemu_app_loop.cpp)
 add_test(NAME qemu_app_loop_idles_without_inputs
@@ -95,7 +101,7 @@ add_test(NAME pil_app_can_bit_exact
                  $<TARGET_FILE:pil_app> ${PROJECT_SOURCE_DIR}/host_sim/scenarios/quarter_circle.json
                  ${CMAKE_BINARY_DIR}/pil/quarter_circle_can 5000)
 
-set_tests_properties(qemu_semihosting_exit_status qemu_hal_timing
+set_tests_properties(qemu_semihosting_exit_status qemu_hal_timing qemu_fault_recorded_across_reset
                      qemu_app_loop_idles_without_inputs pil_math_bit_exact
                      pil_step_bit_exact pil_app_can_bit_exact PROPERTIES LABELS "target;pil")
 

@@ -83,6 +83,15 @@ ENUMS = {
         "ctype": "AuthState", "generate": True,
         "values": [(0, "NoKey"), (1, "Ready"), (2, "NoEpoch")],
     },
+    "ResetReason": {
+        "ctype": "ResetReason", "generate": True,
+        "values": [(0, "PowerOn"), (1, "Pin"), (2, "Watchdog"), (3, "Lockup"), (4, "Software"),
+                   (5, "Nmi"), (6, "HardFault"), (7, "Other")],
+    },
+    "KeyState": {
+        "ctype": "KeyState", "generate": True,
+        "values": [(0, "Absent"), (1, "Present"), (2, "Corrupt"), (3, "DevelopmentRefused")],
+    },
 }
 
 
@@ -341,4 +350,21 @@ MESSAGES = [
             [q16("rate_cmd", 0, 16, True, "0.001", "rad/s", "-32.768", "32.767",
                  "desired joint rate (sign as the joint angle)", names=JOINTS)],
             instances=LEGS),
+    message("FirmwareBootReport", 0x408, 8, "report", "FW", ["OPERATOR"], 1000, False,
+            "How this boot began and which command key it runs with: the reason of the last "
+            "reset (a fault handler's record kept across the reset, else the reset controller), "
+            "and the installed key's fingerprint, so an operator can check the robot has the "
+            "key they provisioned without the key being sent.",
+            [enum("reset_reason", 0, 4, "ResetReason", "PowerOn (or none known), Pin (reset "
+                  "button), Watchdog, Lockup (a fault inside a fault handler: a stack "
+                  "overflow), Software, Nmi, HardFault (fault_pc holds where), Other"),
+             enum("key_state", 4, 3, "KeyState", "Absent (never provisioned), Present, Corrupt "
+                  "(provisioning needs the strap), DevelopmentRefused (the public development "
+                  "key, refused on this board)"),
+             flag("provision_strap", 7, "the PROVISION strap was set at reset"),
+             integer("key_fingerprint", 8, 32, "1", -2147483648, 2147483647,
+                     "key_fingerprint() of the installed key (0 when none): a bit pattern, "
+                     "read it as u32", signed=True),
+             integer("fault_pc", 40, 24, "1", 0, 16777215,
+                     "the faulting instruction's address (low 24 bits) for Nmi/HardFault, else 0")]),
 ]

@@ -1,12 +1,15 @@
-// The board's FlexCAN and PIT drivers (hal/k64f/flexcan.cpp, pit_timer.cpp, compiled for the
-// register model) against the peripheral models of register_model.hpp: issue 18 items 12
-// (stale transmit buffers aborted after a no-ACK or bus-off period) and 15 (RX pull-up,
-// LPMACK before CLKSRC, every Rx mask register set, PIT_MCR per errata e7914).
+// The board's FlexCAN, PIT and PROVISION-strap drivers (hal/k64f/flexcan.cpp, pit_timer.cpp,
+// provision_strap.cpp, compiled for the register model) against the peripheral models of
+// register_model.hpp: issue 18 items 12 (stale transmit buffers aborted after a no-ACK or
+// bus-off period), 15 (RX pull-up, LPMACK before CLKSRC, every Rx mask register set, PIT_MCR
+// per errata e7914), 9 (the strap read at boot) and 14 (the reset reason, boot_reset.cpp).
 #include <gtest/gtest.h>
 
+#include "hal/k64f/boot_reset.hpp"
 #include "hal/k64f/flexcan.hpp"
 #include "hal/k64f/k64f_registers.hpp"
 #include "hal/k64f/pit_timer.hpp"
+#include "hal/k64f/provision_strap.hpp"
 #include "tests/hal/k64f/register_model.hpp"
 
 namespace mht::k64f {
@@ -121,6 +124,37 @@ TEST_F(BoardDrivers, PitEnabledDespiteErrata7914) {
     EXPECT_EQ(model.pit.MCR.raw() & kPitMcrMdis, 0u);
     EXPECT_NE(model.pit.MCR.raw() & kPitMcrFrz, 0u);
     EXPECT_EQ(model.pit.CH[0].LDVAL.raw(), 60'000'000u / 100u - 1u);
+}
+
+// Item 9: the strap is SW2 (PTC6, active low) with its pull-up: set only when held low.
+TEST_F(BoardDrivers, ProvisionStrapReadsSw2ActiveLowWithItsPullUp) {
+    model.gpio_c.PDIR.raw() = 0xFFFFFFFFu;  // released: pulled up
+    EXPECT_FALSE(provision_strap_set());
+    const uint32_t pcr = model.port_c.PCR[6].raw();
+    EXPECT_EQ((pcr >> 8) & 7u, 1u);  // GPIO
+    EXPECT_NE(pcr & kPortPcrPe, 0u);
+    EXPECT_NE(pcr & kPortPcrPs, 0u);
+    EXPECT_EQ(model.gpio_c.PDDR.raw() & (1u << 6), 0u);  // input
+    EXPECT_NE(model.sim.SCGC5.raw() & kScgc5PortC, 0u);
+    model.gpio_c.PDIR.raw() = ~(1u << 6);  // SW2 held
+    EXPECT_TRUE(provision_strap_set());
+}
+
+// Item 14: the reason reported at boot, from the RCM and the fault record.
+TEST(BootReset, FaultRecordNamesTheSoftwareResetAndPowerOnWins) {
+    using can::ResetReason;
+    const runtime::FaultRecord none{};
+    const runtime::FaultRecord hard{runtime::FaultKind::HardFault, 0x1234};
+    const runtime::FaultRecord nmi{runtime::FaultKind::Nmi, 0x0ABC};
+    EXPECT_EQ(boot_reset(0, kRcmSrs1Sw, hard).reason, ResetReason::HardFault);
+    EXPECT_EQ(boot_reset(0, kRcmSrs1Sw, hard).fault_pc, 0x1234u);
+    EXPECT_EQ(boot_reset(0, kRcmSrs1Sw, nmi).reason, ResetReason::Nmi);
+    EXPECT_EQ(boot_reset(kRcmSrs0Por | kRcmSrs0Lvd, 0, hard).reason, ResetReason::PowerOn);
+    EXPECT_EQ(boot_reset(0, kRcmSrs1Lockup, none).reason, ResetReason::Lockup);
+    EXPECT_EQ(boot_reset(kRcmSrs0Wdog, 0, none).reason, ResetReason::Watchdog);
+    EXPECT_EQ(boot_reset(0, kRcmSrs1Sw, none).reason, ResetReason::Software);
+    EXPECT_EQ(boot_reset(kRcmSrs0Pin, 0, none).reason, ResetReason::Pin);
+    EXPECT_EQ(boot_reset(0, 0, none).reason, ResetReason::Other);
 }
 
 }  // namespace
