@@ -77,7 +77,8 @@ kill $fw; wait $fw
 "$bin/mht_fw_host" --can vcan0 --clock realtime --flash /tmp/robot.flash &
 fw=$!
 sleep 1
-check "after a restart: the key from flash, a new boot epoch" 0 "auth READY epoch 2 " -- $kctl status
+# Epoch 1: the unprovisioned boot; 2: bound to the key by provisioning; 3: this boot.
+check "after a restart: the key from flash, a new boot epoch" 0 "auth READY epoch 3 " -- $kctl status
 check "after a restart: the saved parameter is in force" 0 "^lf.kp_x = 3.5 " -- $kctl param get lf.kp_x
 check "param store reports the record loaded at boot" 0 "^parameter store: stored, sequence 1$" -- $kctl param store
 check "the development key is refused on this robot, exit 1" 1 "no ParamReadback" -- $ctl param set lf.kp_x 4.5
