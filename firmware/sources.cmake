@@ -32,7 +32,8 @@ set(MHT_IO_SOURCES
     ${MHT_FW}/security/session_mac.cpp
     ${MHT_FW}/storage/bank_store.cpp
     ${MHT_FW}/storage/crc32.cpp
-    ${MHT_FW}/storage/record.cpp)
+    ${MHT_FW}/storage/record.cpp
+    ${MHT_FW}/storage/record_log.cpp)
 set(MHT_PARAMS_SOURCES
     ${MHT_FW}/params/param_codec.cpp
     ${MHT_FW}/params/param_store.cpp
@@ -40,6 +41,7 @@ set(MHT_PARAMS_SOURCES
 set(MHT_APP_SOURCES
     ${MHT_FW}/app/app.cpp
     ${MHT_FW}/app/auth_service.cpp
+    ${MHT_FW}/app/boot_report.cpp
     ${MHT_FW}/app/can_io.cpp
     ${MHT_FW}/app/command_auth_boot.cpp
     ${MHT_FW}/app/control_step.cpp

@@ -58,6 +58,7 @@ public:
                     uint32_t now_us = 0);
 
     void make_boot_status(can::CanFrame& frame) { schedule_.make_boot_status(tx_, frame); }
+    void set_boot_report(const can::FirmwareBootReportMsg& m) { schedule_.set_boot_report(m); }
     bool take_tick_marker() { return sensors_.take_tick_marker(); }
 
     // The CAN controller's state, once per tick before fill_inputs() (K64F FlexCAN ESR1,
@@ -76,8 +77,9 @@ public:
     void set_auth_key(const security::SipHashKey& key, uint32_t epoch) { auth_.set_key(key, epoch); }
     void set_auth_epoch(uint32_t epoch) { auth_.set_epoch(epoch); }
     void attach_key_store(const storage::FlashDevice& flash, uint32_t key_sector,
+                          const uint32_t (&epoch_sectors)[2],
                           security::ProvisioningCondition condition) {
-        auth_.attach_key_store(flash, key_sector, condition);
+        auth_.attach_key_store(flash, key_sector, epoch_sectors, condition);
     }
     can::AuthState auth_state() const { return auth_.state(); }
     const security::AuthCounts& auth_counts() const { return auth_.counts(); }

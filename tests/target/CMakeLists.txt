@@ -13,6 +13,9 @@ if(MHT_TARGET STREQUAL "k64f")
     # SRAM 0x1FFF0000..0x20030000, flash 0..1 MiB.
     add_test(NAME k64f_vector_table
              COMMAND ${here}/check_vector_table.sh ${fw} 0x1FFF0000 0x20030000 0x100000)
+    # A stack overflow faults: the stack starts at the bottom of SRAM_L (issue 18 item 13).
+    add_test(NAME k64f_stack_overflow_faults
+             COMMAND ${here}/check_stack_guard.sh ${fw} 0x1FFF0000)
     # The whole image, libc and libgcc included: no allocation, exceptions or unwinder.
     add_test(NAME k64f_links_no_allocation
              COMMAND ${PROJECT_SOURCE_DIR}/tests/check_no_allocation.sh ${fw})
@@ -24,7 +27,7 @@ if(MHT_TARGET STREQUAL "k64f")
     add_test(NAME k64f_floating_point_check_rejects_probe
              COMMAND sh -c "${here}/check_no_floating_point.sh $<TARGET_FILE:fp_probe>; test $? -eq 1")
     set_tests_properties(k64f_flash_config_unsecured k64f_flash_config_check_rejects_bad_fields
-                         k64f_vector_table k64f_links_no_allocation
+                         k64f_vector_table k64f_stack_overflow_faults k64f_links_no_allocation
                          k64f_image_has_no_floating_point k64f_floating_point_check_rejects_probe
                          PROPERTIES LABELS target)
     return()
@@ -63,6 +66,12 @@ mht_qemu_program(qemu_hal_timing qemu_hal_timing.cpp)
 add_test(NAME qemu_hal_timing
          COMMAND ${here}/run_qemu.sh --icount --timeout 60 $<TARGET_FILE:qemu_hal_timing>)
 
+# A forced HardFault is recorded in no-init RAM, the machine resets, and the next boot
+# reports kind and PC (issue 18 item 14).
+mht_qemu_program(qemu_fault_record qemu_fault_record.cpp)
+add_test(NAME qemu_fault_recorded_across_reset
+         COMMAND ${here}/run_qemu.sh --timeout 30 $<TARGET_FILE:qemu_fault_record>)
+
 # The App on the QEMU HAL with a silent bus: IDLE, zero voltages, one step per tick.
 mht_qemu_program(qemu_app_loop qemu_app_loop.cpp)
 add_test(NAME qemu_app_loop_idles_without_inputs
@@ -92,7 +101,7 @@ add_test(NAME pil_app_can_bit_exact
                  $<TARGET_FILE:pil_app> ${PROJECT_SOURCE_DIR}/host_sim/scenarios/quarter_circle.json
                  ${CMAKE_BINARY_DIR}/pil/quarter_circle_can 5000)
 
-set_tests_properties(qemu_semihosting_exit_status qemu_hal_timing
+set_tests_properties(qemu_semihosting_exit_status qemu_hal_timing qemu_fault_recorded_across_reset
                      qemu_app_loop_idles_without_inputs pil_math_bit_exact
                      pil_step_bit_exact pil_app_can_bit_exact PROPERTIES LABELS "target;pil")
 
