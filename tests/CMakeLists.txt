@@ -45,6 +45,7 @@ set_tests_properties(layering_check layering_check_rejects_upward_include PROPER
 add_subdirectory(bench)
 add_subdirectory(can)
 add_subdirectory(params)
+add_subdirectory(tools)
 
 # Tests that boot the vcan virtual machine (tools/vcan-vm) run once, in the plain host build:
 # under the sanitizer build they would only repeat the same guest work.

@@ -1,0 +1,6 @@
+# The tuning tools (issue 20), Debian's python3 (the one tools/setup installs NLopt and Dask for):
+#   path_generator        tools/paths: limits, determinism per seed, disjoint sets, a file mht_sim runs
+find_program(MHT_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME path_generator
+         COMMAND ${MHT_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/path_generator_test.py $<TARGET_FILE:mht_sim>)
+set_tests_properties(path_generator PROPERTIES LABELS unit TIMEOUT 60)
