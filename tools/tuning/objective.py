@@ -32,7 +32,7 @@ def run_cost(fig, weights=WEIGHTS):
         if v is None and k == "settle_time_s":
             v = max(0.0, fig["duration_s"] - (fig.get("leader_stop_time_s") or 0.0))
         elif v is None:
-            v = 0.0  # a run too short to have a standstill window
+            v = 0.0  # no standstill window (never settled: the settle term pays for it)
         terms[k] = weights.get(k, 0.0) * v / scale
     terms["faults"] = 10.0 * len(fig.get("faults") or [])
     terms["min_range"] = 10.0 * max(0.0, MIN_RANGE_M - fig["min_range_m"]) / 0.1

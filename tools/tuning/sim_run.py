@@ -9,10 +9,11 @@ file system.
 Figures, all from the plant's truth (metrics.json) except the commands, which are what the
 firmware sent (timeseries.csv):
   max/rms range and bearing error, settle time (null: never), min range, faults, and
-  standstill_rms_radps: RMS of the four wheel-rate commands from STANDSTILL_AFTER_S after the
-  leader's last stop to the end of the run (the issue's "standstill RMS of the wheel-rate
-  commands"); chatter_radps2: RMS of the wheel-rate commands' change per second over the
-  manoeuvre (command effort while following).
+  standstill_rms_radps: RMS of the four wheel-rate commands at standstill, from the leader's
+  last stop + max(settle time, 3 s) + 2 s to the end of the run (the window of
+  tests/host_sim/app/enhanced_vs_paper_test.cpp; null if the run never settles or ends first);
+  chatter_radps2: RMS of the wheel-rate commands' change per second over the manoeuvre
+  (command effort while following).
 """
 import csv
 import json
@@ -22,7 +23,8 @@ import shutil
 import subprocess
 import tempfile
 
-STANDSTILL_AFTER_S = 5.0
+STANDSTILL_MIN_SETTLE_S = 3.0
+STANDSTILL_MARGIN_S = 2.0
 WHEELS = ("FL", "FR", "RL", "RR")
 KEEP = ("max_range_error_m", "rms_range_error_m", "max_bearing_error_deg", "rms_bearing_error_deg",
         "settle_time_s", "reach_time_s", "min_range_m", "leader_stop_time_s", "faults", "sim_time_s",
@@ -82,8 +84,10 @@ def run(sim, scenario, calibration, seed, controller="enhanced", params=None, du
             m = json.load(f)
         fig = {k: m.get(k) for k in KEEP}
         stop = m.get("leader_stop_time_s") or 0.0
+        settle = m.get("settle_time_s")
+        from_s = math.inf if settle is None else stop + max(settle, STANDSTILL_MIN_SETTLE_S) + STANDSTILL_MARGIN_S
         fig["standstill_rms_radps"], fig["chatter_radps2"] = command_figures(
-            os.path.join(work, "out", "timeseries.csv"), stop + STANDSTILL_AFTER_S)
+            os.path.join(work, "out", "timeseries.csv"), from_s)
         fig.update(scenario=name, calibration=calibration, seed=seed, controller=controller)
         return fig
     finally:
