@@ -22,7 +22,8 @@ if(TARGET mht_mujoco)
 endif()
 
 add_executable(mht_ctl mht_ctl_main.cpp ctl_param_commands.cpp operator_console.cpp)
-target_link_libraries(mht_ctl PRIVATE mht_can_host mht_firmware mht_cli mht_host_warnings)
+# mht_sim_core for the parameter file reader (param load: the format of mht_sim --params).
+target_link_libraries(mht_ctl PRIVATE mht_can_host mht_sim_core mht_firmware mht_cli mht_host_warnings)
 
 # HIL tests: each boots the vcan VM (tools/vcan-vm) and runs tests/host_sim/can/*.sh inside it. Once,
 # in the plain build (a sanitizer build's binaries would need their runtime in the guest).

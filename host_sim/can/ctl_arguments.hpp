@@ -51,7 +51,12 @@ inline int check_arguments(const std::string& mode, bool set_parsed, const Setpo
     if (param_parsed && (op == "save" || op == "store") && !name.empty())
         return bad_input("param " + op + ": takes no NAME");
     if (!param_parsed || op == "list" || op == "save" || op == "store") return 0;
-    if (op != "get" && op != "set") return bad_input("param " + op + ": expected get, set, list, save or store");
+    if (op == "load") {  // the file itself is read and checked by cmd_param_load_check()
+        if (name.empty()) return bad_input("param load: needs a FILE (name -> value JSON)");
+        if (value) return bad_input("param load: takes one FILE, no VALUE");
+        return 0;
+    }
+    if (op != "get" && op != "set") return bad_input("param " + op + ": expected get, set, load, list, save or store");
     if (name.empty()) return bad_input("param " + op + ": needs a NAME (mht_ctl param list shows them)");
     const int id = find_param_field<double>(name.c_str());
     if (id < 0) return bad_input("param " + name + ": unknown parameter (mht_ctl param list shows them)");

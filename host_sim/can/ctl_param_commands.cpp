@@ -6,6 +6,8 @@
 
 #include "firmware/params/param_fields.hpp"
 #include "host_sim/can/ctl_replies.hpp"
+#include "host_sim/scenario/input_error.hpp"
+#include "host_sim/sim/param_overrides.hpp"
 
 namespace mht::ctl {
 
@@ -91,6 +93,24 @@ int cmd_param(OperatorConsole& c, const std::string& op, const std::string& name
         return 1;
     }
     std::printf("%s = %.6g %s%s\n", field.name, in_force, field.unit, op == "set" ? " (read back)" : "");
+    return 0;
+}
+
+int cmd_param_load_check(const std::string& path, std::map<std::string, double>& values) {
+    try {
+        values = mht::sim::load_param_file(path);
+    } catch (const mht::sim::InputError& e) {
+        return bad_input(std::string("param load ") + e.what());
+    }
+    if (values.empty()) return bad_input("param load " + path + ": no parameters in the file");
+    return 0;
+}
+
+int cmd_param_load(OperatorConsole& c, const std::map<std::string, double>& values) {
+    for (const auto& [name, value] : values) {
+        if (const int rc = cmd_param(c, "set", name, value); rc != 0) return rc;
+    }
+    std::printf("loaded %zu parameters (in force, not yet saved: param save)\n", values.size());
     return 0;
 }
 

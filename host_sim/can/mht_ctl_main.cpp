@@ -5,7 +5,7 @@
 //   mht_ctl --can IFACE estop                      a burst of three ESTOP frames
 //   mht_ctl --can IFACE set [--range M] [--bearing DEG] [--turn-override 0|1]
 //                           [--pitch DEG --roll DEG --height M --separation M]
-//   mht_ctl --can IFACE param get NAME | param set NAME VALUE | param list
+//   mht_ctl --can IFACE param get NAME | param set NAME VALUE | param load FILE | param list
 //   mht_ctl --can IFACE param save | param store   save the set in force to flash | its state
 //   mht_ctl --can IFACE monitor [--count N]        one line per status frame (100 ms)
 //   mht_ctl --can IFACE --key FILE provision       write the robot's command key (KeyProvision)
@@ -20,6 +20,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -249,9 +250,9 @@ int main(int argc, char** argv) {
     set->add_option("--roll", sp.roll_deg, "posture roll, deg, in [-45, 45]");
     set->add_option("--height", sp.height, "posture height, m, in [0, 1.6]");
     set->add_option("--separation", sp.separation, "wheel separation, m, in [0, 1.6]");
-    CLI::App* param = app.add_subcommand("param", "get|set NAME [VALUE], list, save (to flash), store (its state)");
-    param->add_option("OP", param_op, "get|set|list|save|store")->required();
-    param->add_option("NAME", param_name, "parameter name, e.g. lf.kp_x");
+    CLI::App* param = app.add_subcommand("param", "get|set NAME [VALUE], load FILE, list, save (to flash), store (its state)");
+    param->add_option("OP", param_op, "get|set|load|list|save|store")->required();
+    param->add_option("NAME", param_name, "parameter name, e.g. lf.kp_x (load: a JSON file of name: value)");
     param->add_option("VALUE", param_value, "new value in the parameter's SI unit");
     CLI::App* monitor = app.add_subcommand("monitor", "live status, one line per status frame");
     monitor->add_option("--count", count, "stop after N lines (0 = until Ctrl-C)");
@@ -263,6 +264,10 @@ int main(int argc, char** argv) {
                                                 param_value);
             refused != 0)
             return refused;
+        std::map<std::string, double> load_values;
+        if (param->parsed() && param_op == "load") {
+            if (const int refused = cmd_param_load_check(param_name, load_values); refused != 0) return refused;
+        }
         security::SipHashKey key{};
         try {
             key = mht::hostcan::key_or_development(key_file);
@@ -288,6 +293,7 @@ int main(int argc, char** argv) {
                 if (!param_name.empty()) return bad_input("param " + param_op + ": takes no NAME");
                 return cmd_param_save(console, param_op == "store");
             }
+            if (param->parsed() && param_op == "load") return cmd_param_load(console, load_values);
             if (param->parsed()) return cmd_param(console, param_op, param_name, param_value);
             if (monitor->parsed()) return cmd_monitor(console, count);
             if (provision->parsed()) return cmd_provision(console, key);

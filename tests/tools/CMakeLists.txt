@@ -10,3 +10,9 @@ add_test(NAME tune_two_workers
          COMMAND ${MHT_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_tune.py $<TARGET_FILE:mht_sim>
                  ${CMAKE_CURRENT_BINARY_DIR}/tune_two_workers)
 set_tests_properties(tune_two_workers PROPERTIES LABELS scenario TIMEOUT 300)
+#   mht_ctl_param_load_checks_file   `mht_ctl param load FILE` accepts tools/tune's file format,
+#                                    refuses a bad file naming file, line and field
+add_test(NAME mht_ctl_param_load_checks_file
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_ctl_param_load.sh $<TARGET_FILE:mht_ctl>
+                 ${CMAKE_CURRENT_BINARY_DIR}/ctl_param_load)
+set_tests_properties(mht_ctl_param_load_checks_file PROPERTIES LABELS unit TIMEOUT 30)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # mht_ctl against the firmware (mht_fw_host, real-time clock, no plant) on vcan0 inside the
-# vcan VM: status, parameter write with read-back, read, mode requests, ESTOP and reset,
+# vcan VM: status, parameter write with read-back, read, a parameter file loaded (param load),
+# mode requests, ESTOP and reset,
 # monitor; unknown names and out-of-range values refused with a message and exit 2.
 # Then key provisioning end to end: mht_fw_host on a blank emulated flash (--flash) is
 # unprovisioned (status NO_KEY, a parameter write refused), `mht_ctl --key K provision` writes
@@ -39,6 +40,9 @@ check "status reports the mode and the rx counters" 0 "^mode IDLE fault 0x0000 .
 check "param set lf.kp_x 2.5 is confirmed by the read-back" 0 "^lf.kp_x = 2.5 1/s \(read back\)" -- $ctl param set lf.kp_x 2.5
 sleep 1.1
 check "param get reads the new value" 0 "^lf.kp_x = 2.5 " -- $ctl param get lf.kp_x
+printf "{\"enh.kp_x\": 3.25,\n \"enh.kp_y\": 4.5}\n" >/tmp/tuned.json
+check "param load FILE (tools/tune params.json) writes each value with read-back" 0 "^loaded 2 parameters" -- $ctl param load /tmp/tuned.json
+check "param get reads a loaded value" 0 "^enh.kp_y = 4.5 " -- $ctl param get enh.kp_y
 check "param save without --flash: no parameter flash, exit 1" 1 "has no parameter flash" -- $ctl param save
 check "param set out of range: message, exit 2" 2 "out of range \[0, 100\]" -- $ctl param set lf.kp_x 1000
 check "param set that breaks consistency: refused by the firmware, exit 1" 1 "refused" -- $ctl param set setpoint.height_min 1.9
