@@ -22,7 +22,7 @@ class Engine:
         else:
             n = workers or os.cpu_count() or 2
             self.cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                        dashboard_address=None, silence_logs=40)
+                                        dashboard_address=":0", silence_logs=40)
             self.client = Client(self.cluster)
         self.client.wait_for_workers(max(1, wait_workers if scheduler else 1), timeout=60)
         self.client.upload_file(os.path.join(HERE, "sim_run.py"))
@@ -33,10 +33,25 @@ class Engine:
     def where(self):
         return self.client.scheduler.address
 
-    def run_all(self, jobs):
-        """jobs: dicts of sim_run.run's keyword arguments. Returns their figures in order."""
+    def run_all(self, jobs, should_stop=lambda: False):
+        """jobs: dicts of sim_run.run's keyword arguments. Returns their figures in order.
+        Raises Stopped (the runs cancelled) as soon as should_stop() says so."""
+        from distributed import wait
         futures = [self.client.submit(sim_run.run, pure=False, **j) for j in jobs]
+        while True:
+            try:
+                wait(futures, timeout=0.5)
+                break
+            except TimeoutError:
+                pass
+            if should_stop():
+                self.client.cancel(futures)
+                raise Stopped()
         return self.client.gather(futures)
+
+
+class Stopped(Exception):
+    """The search was asked to stop while runs were under way."""
 
     def close(self):
         self.client.close()
