@@ -49,11 +49,11 @@ class Engine:
                 raise Stopped()
         return self.client.gather(futures)
 
-
-class Stopped(Exception):
-    """The search was asked to stop while runs were under way."""
-
     def close(self):
         self.client.close()
         if self.cluster:
             self.cluster.close()
+
+
+class Stopped(Exception):
+    """The search was asked to stop while runs were under way."""
