@@ -49,6 +49,9 @@ add_library(mht_sim_core STATIC
     sim/param_overrides.cpp
     sim/run_outputs.cpp
     sim/run_output_writer.cpp
+    sim/formation_geometry.cpp
+    sim/formation_spec.cpp
+    sim/formation_metrics.cpp
     faults/fault_spec_parser.cpp
     faults/fault_plan.cpp
     faults/leader_fault_filter.cpp
@@ -61,7 +64,9 @@ target_link_libraries(mht_sim_core PUBLIC mht_firmware Eigen3::Eigen nlohmann_js
 # library so its symbols are linked whatever the static-library order.
 add_library(mht_sim_hal OBJECT sim/sim_hal.cpp)
 target_link_libraries(mht_sim_hal PRIVATE mht_sim_core mht_host_warnings)
-add_executable(mht_sim app/mht_sim_main.cpp $<TARGET_OBJECTS:mht_sim_hal>)
+# A formation's world ticks several Apps through the same HAL: it lives with the HAL, not in
+# the core library the unit tests link without one.
+add_executable(mht_sim app/mht_sim_main.cpp app/formation_run.cpp sim/formation_world.cpp $<TARGET_OBJECTS:mht_sim_hal>)
 target_link_libraries(mht_sim PRIVATE mht_sim_core mht_firmware CLI11::CLI11 mht_host_warnings)
 
 # tests/bench/sim_bench.cpp needs the simulator library; tests/bench links only the firmware,

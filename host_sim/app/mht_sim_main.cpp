@@ -5,7 +5,7 @@
 //           [--leader-csv FILE] [--range M] [--bearing DEG]
 //           [--plant kinematic|mujoco] [--calibration physical|lms]
 //           [--controller paper|enhanced] [--seed N] [--duration S] [--fault SPEC]...
-//           [--out DIR] [--quiet|--verbose] [--version]
+//           [--formation FORMATION.json] [--out DIR] [--quiet|--verbose] [--version]
 // Exit status: 0 success (also after SIGINT/SIGTERM: the files say "interrupted": true),
 // 2 bad input (the message names file, line and field), 1 a failed write or internal error.
 #include <chrono>
@@ -15,6 +15,7 @@
 #include <string>
 
 #include "firmware/app/app_loop.hpp"
+#include "host_sim/app/formation_run.hpp"
 #include "host_sim/app/run_options.hpp"
 #include "host_sim/cli/front_door.hpp"
 #include "host_sim/cli/progress.hpp"
@@ -90,9 +91,14 @@ int run(cli::FrontDoor& door, const RunOptions& o) {
 int main(int argc, char** argv) {
     cli::FrontDoor door("mht_sim", "mht_sim: the MHT firmware's control step against the virtual plant");
     RunOptions o;
+    std::string formation;
     add_run_options(door.app(), o, "write DIR/timeseries.csv and DIR/metrics.json");
+    door.app().add_option("--formation", formation,
+                          "FORMATION.json: N <= 8 followers, each its own firmware (host_sim/README.md, \"Formations\"); "
+                          "adds DIR/timeseries_<name>.csv");
     door.add_verbosity_flags();
     return door.run(argc, argv, [&] {
+        if (!formation.empty()) return run_formation(door, o, formation);
 #ifdef MHT_WITH_MUJOCO
         try {
             return run(door, o);

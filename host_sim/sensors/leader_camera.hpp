@@ -55,8 +55,9 @@ public:
     double next_capture_time() const { return next_capture_; }
     const CameraParams& params() const { return params_; }
 
-    // Takes the frame due at next_capture_time() from the true geometry at that instant.
-    void capture(double true_range_m, double true_bearing_rad) {
+    // Takes the frame due at next_capture_time() from the true geometry at that instant;
+    // visible false (something stands between) sees no ball, as outside the field of view.
+    void capture(double true_range_m, double true_bearing_rad, bool visible = true) {
         const double t = next_capture_;
         ++frame_index_;
         next_capture_ = first_ + static_cast<double>(frame_index_) / params_.frame_rate_hz;
@@ -64,7 +65,7 @@ public:
         const double slew = params_.pan_rate_limit_radps / params_.frame_rate_hz;
         pan_ = std::clamp(pan_ + std::clamp(pan_target_ - pan_, -slew, slew), -params_.pan_limit_rad,
                           params_.pan_limit_rad);
-        if (std::abs(std::remainder(true_bearing_rad - pan_, 2.0 * M_PI)) > params_.half_field_of_view_rad) {
+        if (!visible || std::abs(std::remainder(true_bearing_rad - pan_, 2.0 * M_PI)) > params_.half_field_of_view_rad) {
             pending_.push_back({t, 0.0, 0.0, ++sequence_, 0});  // the ball is out of the image
             search_next(t);
             return;

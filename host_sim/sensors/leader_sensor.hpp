@@ -23,6 +23,8 @@ struct LeaderTruth {
     double robot_pitch_rad = 0;  // chassis pitch, nose down positive; tips a camera on the robot
     double leader_x_m = 0, leader_y_m = 0;
     double range_m = 0, bearing_rad = 0;  // leader about the chassis centre
+    // False when another robot stands in the line of sight (a formation): no ball in the image.
+    bool line_of_sight = true;
 };
 
 class LeaderSensor {
@@ -40,7 +42,7 @@ class ModelLeaderSensor final : public LeaderSensor {
 public:
     explicit ModelLeaderSensor(uint64_t seed) : camera_(seed, 0.0) {}
     double next_capture_time() const override { return camera_.next_capture_time(); }
-    void capture(const LeaderTruth& t) override { camera_.capture(t.range_m, t.bearing_rad); }
+    void capture(const LeaderTruth& t) override { camera_.capture(t.range_m, t.bearing_rad, t.line_of_sight); }
     std::optional<CameraFrame> newest_delivered(double now_s) override { return camera_.newest_delivered(now_s); }
 
 private:

@@ -5,7 +5,7 @@
 // a lockstep HIL run are one computation.
 #include <cstdio>
 #include <cstdlib>
-#include <optional>
+#include <map>
 
 #include "firmware/app/board.hpp"
 #include "hal/hal.hpp"
@@ -24,7 +24,10 @@ sim::SimSession& session() {
     }
     return *s;
 }
-std::optional<hostcan::InProcessBus> g_bus;
+// One bus per session: a formation (host_sim/sim/formation_world.hpp) installs each robot's
+// session in turn, and each robot has its own bus, as each real robot has its own.
+std::map<const sim::SimSession*, hostcan::InProcessBus> g_buses;
+hostcan::InProcessBus& bus() { return g_buses.at(&session()); }
 }  // namespace
 
 // One boot, keyed before the first frame with the key the simulated operator signs with (it
@@ -44,19 +47,22 @@ void board_booted(const AppBootReport&) {}
 
 namespace mht::hal {
 
-void init() { g_bus.emplace(session()); }
+void init() {
+    g_buses.erase(&session());
+    g_buses.try_emplace(&session(), session());
+}
 uint32_t now_us() { return session().now_us(); }
 void wait_for_tick() {
     session().advance_tick();
-    g_bus->begin_tick();
+    bus().begin_tick();
 }
 bool running() {
-    if (g_bus) g_bus->end_tick();
+    if (const auto it = g_buses.find(&session()); it != g_buses.end()) it->second.end_tick();
     return session().running();
 }
-bool can_receive(can::CanFrame& frame, uint32_t& rx_us) { return g_bus->receive(frame, rx_us); }
-bool can_send(const can::CanFrame& frame) { return g_bus->send(frame); }
-bool can_bus_off() { return g_bus->bus_off(); }
+bool can_receive(can::CanFrame& frame, uint32_t& rx_us) { return bus().receive(frame, rx_us); }
+bool can_send(const can::CanFrame& frame) { return bus().send(frame); }
+bool can_bus_off() { return bus().bus_off(); }
 const storage::FlashDevice* flash() { return nullptr; }
 void watchdog_refresh() {}
 void indicate_mode(uint8_t) {}

@@ -50,18 +50,32 @@ uint32_t SimSession::now_us() const {
     return static_cast<uint32_t>(static_cast<uint64_t>(tick_) * static_cast<uint64_t>(1e6 * kControlPeriodS + 0.5));
 }
 
-SimSession::Geometry SimSession::leader_geometry(double manoeuvre_t) const {
-    const LeaderPose l = config_.scenario.leader.at(manoeuvre_t);
+Pose2 SimSession::world_pose() const {
     const PlantState& p = plant_->state();
+    const Pose2& o = config_.start;
+    const double c = std::cos(o.heading_rad), s = std::sin(o.heading_rad);
+    return {o.x_m + c * p.x_m - s * p.y_m, o.y_m + s * p.x_m + c * p.y_m,
+            std::remainder(o.heading_rad + p.heading_rad, 2.0 * M_PI)};
+}
+
+LeaderPose SimSession::leader_pose(double manoeuvre_t) const {
+    return config_.leader_link ? config_.leader_link->leader_at(manoeuvre_t) : config_.scenario.leader.at(manoeuvre_t);
+}
+
+SimSession::Geometry SimSession::leader_geometry(double manoeuvre_t) const {
+    const LeaderPose l = leader_pose(manoeuvre_t);
+    const Pose2 p = world_pose();
     const double dx = l.x_m - p.x_m, dy = l.y_m - p.y_m;
     return {std::hypot(dx, dy), std::remainder(std::atan2(dy, dx) - p.heading_rad, 2.0 * M_PI)};
 }
 
 LeaderTruth SimSession::leader_truth(double manoeuvre_t) const {
-    const LeaderPose l = config_.scenario.leader.at(manoeuvre_t);
-    const PlantState& p = plant_->state();
+    const LeaderPose l = leader_pose(manoeuvre_t);
+    const Pose2 p = world_pose();
     const Geometry g = leader_geometry(manoeuvre_t);
-    return {p.x_m, p.y_m, p.heading_rad, p.attitude.pitch_rad, l.x_m, l.y_m, g.range_m, g.bearing_rad};
+    LeaderTruth t{p.x_m, p.y_m, p.heading_rad, plant_->state().attitude.pitch_rad, l.x_m, l.y_m, g.range_m, g.bearing_rad};
+    if (config_.leader_link) t.line_of_sight = config_.leader_link->line_of_sight(manoeuvre_t, p.x_m, p.y_m, l.x_m, l.y_m);
+    return t;
 }
 
 void SimSession::advance_tick() {
@@ -77,8 +91,12 @@ void SimSession::advance_tick() {
     }
     // The calibration's set-up rotation (the LMS model's), spread over the set-up.
     plant_->set_yaw_drift(t < setup && setup > 0.0 ? config_.calibration.setup_yaw_rad / setup : 0.0);
-    const LeaderPose leader = config_.scenario.leader.at(t - setup);
-    plant_->set_leader_position(leader.x_m, leader.y_m);
+    // The plant shows the leader in its own frame (config().start moves it into the world).
+    const LeaderPose leader = leader_pose(t - setup);
+    const Pose2& o = config_.start;
+    const double c = std::cos(o.heading_rad), sn = std::sin(o.heading_rad);
+    const double lx = leader.x_m - o.x_m, ly = leader.y_m - o.y_m;
+    plant_->set_leader_position(c * lx + sn * ly, -sn * lx + c * ly);
     // Split the period at camera captures, so each frame sees the geometry of its instant.
     while (camera_->next_capture_time() <= end + 1e-12) {
         const double capture = std::max(t, camera_->next_capture_time());
@@ -158,7 +176,8 @@ void SimSession::take_outputs(const StepOutputs<Q16>& out, int firmware_bus_off_
     const Scenario& s = config_.scenario;
     const double mt = manoeuvre_time_s();
     const PlantState& p = plant_->state();
-    const LeaderPose l = s.leader.at(mt);
+    const Pose2 w = world_pose();
+    const LeaderPose l = leader_pose(mt);
     const Geometry g = leader_geometry(mt);
     const Telemetry<Q16>& tel = out.telemetry;
     const double nan = std::nan("");
@@ -167,9 +186,9 @@ void SimSession::take_outputs(const StepOutputs<Q16>& out, int firmware_bus_off_
     r.t_s = mt;
     r.leader_x_m = l.x_m;
     r.leader_y_m = l.y_m;
-    r.x_m = p.x_m;
-    r.y_m = p.y_m;
-    r.heading_deg = p.heading_rad * kRadToDeg;
+    r.x_m = w.x_m;
+    r.y_m = w.y_m;
+    r.heading_deg = w.heading_rad * kRadToDeg;
     r.range_m = g.range_m;
     r.bearing_deg = g.bearing_rad * kRadToDeg;
     r.range_meas_m = meas_present_ ? meas_range_ : nan;
@@ -205,12 +224,14 @@ void SimSession::take_outputs(const StepOutputs<Q16>& out, int firmware_bus_off_
         r.joint_voltage[j] = volts[j];
     }
     for (size_t i = 0; i < static_cast<size_t>(kLegCount); ++i) {
-        const WheelTruth& w = truth.wheels[i];
-        r.slip_long_mps[i] = w.slip_long_mps;
-        r.slip_lat_mps[i] = w.slip_lat_mps;
-        r.contact_x_m[i] = w.contact_world.x;
-        r.contact_y_m[i] = w.contact_world.y;
-        r.contact_z_m[i] = w.contact_world.z;
+        const WheelTruth& wheel = truth.wheels[i];
+        r.slip_long_mps[i] = wheel.slip_long_mps;
+        r.slip_lat_mps[i] = wheel.slip_lat_mps;
+        const double cx = wheel.contact_world.x, cy = wheel.contact_world.y;
+        const double c = std::cos(config_.start.heading_rad), sn = std::sin(config_.start.heading_rad);
+        r.contact_x_m[i] = config_.start.x_m + c * cx - sn * cy;
+        r.contact_y_m[i] = config_.start.y_m + sn * cx + c * cy;
+        r.contact_z_m[i] = wheel.contact_world.z;
     }
     rows_.push_back(r);
     if (row_hook_) row_hook_(rows_.back());

@@ -22,6 +22,8 @@
 #include "host_sim/sensors/joint_encoders.hpp"
 #include "host_sim/sensors/leader_camera.hpp"
 #include "host_sim/sensors/leader_sensor.hpp"
+#include "host_sim/sim/formation_geometry.hpp"
+#include "host_sim/sim/leader_link.hpp"
 #include "host_sim/sim/param_overrides.hpp"
 #include "host_sim/sim/sample_row.hpp"
 
@@ -46,6 +48,10 @@ struct SimConfig {
     // Firmware parameters the operator writes first (param_overrides.hpp): the calibration's
     // controller conditions, then --params. POSTURE is requested once they are sent.
     ParamWrites param_writes{};
+    // A formation's robot (formation_world.hpp): its plant's start in the world (the plant
+    // runs in its own frame, flat ground only) and its leader; null = the scenario's leader.
+    Pose2 start{};
+    const LeaderLink* leader_link = nullptr;
 };
 
 class SimSession {
@@ -71,6 +77,8 @@ public:
     const Plant& plant() const { return *plant_; }
     double session_time_s() const;
     double manoeuvre_time_s() const { return session_time_s() - config_.scenario.setup_duration_s; }
+    // The chassis centre and heading in the world (the plant's pose moved by config().start).
+    Pose2 world_pose() const;
 
     // --- injected faults, for the bus between the plant's nodes and the firmware ---
     const FaultPlan& faults() const { return faults_; }
@@ -82,6 +90,7 @@ private:
         double range_m, bearing_rad;
     };
     Geometry leader_geometry(double manoeuvre_t) const;
+    LeaderPose leader_pose(double manoeuvre_t) const;
     LeaderTruth leader_truth(double manoeuvre_t) const;  // for the leader sensor
 
     SimConfig config_;
