@@ -65,6 +65,7 @@ enum LimitFlag : uint32_t {
     kLimitSingularity = 1u << 6,     // a leg near full stretch, damping active
     kLimitDeadZone = 1u << 7,        // both errors inside their dead-zones
     kLimitTurnOverride = 1u << 8,    // omega_d held at 0 by the operator
+    kLimitProximity = 1u << 9,       // v_xd capped by the proximity guard (proximity_guard.hpp)
 };
 
 }  // namespace mht

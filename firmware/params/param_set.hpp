@@ -13,6 +13,7 @@
 #include "firmware/control/leader_follower.hpp"
 #include "firmware/control/leader_measurement_gate.hpp"
 #include "firmware/control/posture_law.hpp"
+#include "firmware/control/proximity_guard.hpp"
 #include "firmware/estimation/attitude_filter.hpp"
 #include "firmware/math/scalar.hpp"
 #include "firmware/robot/chassis_geometry.hpp"
@@ -73,6 +74,7 @@ struct Params {
     LeaderFollowerParams<T> lf{};  // lf.dt is set per measurement by the step
     EnhancedFollowerParams<T> enh{};  // the enhanced follower (OperatorCommands::controller)
     StopRampParams<T> stop{};
+    ProximityGuardParams<T> guard{};  // the follower's speed cap near its leader
     JointPidParams<T> pid{};  // pid.dt is the control period
     TimeoutParams<T> timeout{};
     StuckJointParams<T> stuck{};

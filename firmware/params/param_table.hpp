@@ -122,10 +122,12 @@ inline constexpr int16_t gate_range_rate = 103;
 inline constexpr int16_t gate_bearing_rate = 104;
 inline constexpr int16_t enh_lateral_first = 105;
 inline constexpr int16_t enh_turn_servo_band = 106;
+inline constexpr int16_t guard_stop_range = 107;
+inline constexpr int16_t guard_brake = 108;
 }  // namespace param_id
 
 // The first id no parameter has had yet: the next parameter's.
-inline constexpr int kParamNextId = 107;
+inline constexpr int kParamNextId = 109;
 
 // NOLINTBEGIN(readability-function-size): one row per parameter.
 template <class T>
@@ -344,6 +346,10 @@ inline constexpr ParamField<T> kParamFields[] = {
      num<T>(0.07), num<T>(0.0), num<T>(1.0), "m"},
     {param_id::enh_turn_servo_band, "enh.turn_servo_band", [](Params<T>& p) -> T& { return p.enh.turn_servo_band; },
      num<T>(0.01), num<T>(0.0), num<T>(1.0), "rad/s"},
+    {param_id::guard_stop_range, "guard.stop_range", [](Params<T>& p) -> T& { return p.guard.stop_range; },
+     num<T>(0.75), num<T>(0.0), num<T>(20.0), "m"},
+    {param_id::guard_brake, "guard.brake", [](Params<T>& p) -> T& { return p.guard.brake; },
+     num<T>(1.0), num<T>(0.01), num<T>(10.0), "m/s^2"},
 };
 // NOLINTEND(readability-function-size)
 
@@ -362,6 +368,7 @@ inline constexpr ParamGroup kParamGroups[] = {
     {"enh", "the enhanced follower: leader estimator, feedback, feed-forward, shapers"},
     {"gate", "the outlier gate in front of the paper's law"},
     {"stop", "the LEADER_LOST stop ramp"},
+    {"guard", "the proximity guard: forward speed capped near the leader (proximity_guard.hpp)"},
     {"pid", "the joint-rate PID (rate error to voltage)"},
     {"timeout", "staleness of inputs (a stale input is a fault, or LEADER_LOST)"},
     {"stuck", "stuck-joint detection"},
@@ -462,27 +469,29 @@ inline constexpr ParamDoc kParamDocs[] = {
     {param_id::gate_bearing_rate, 7, "bearing rate the bearing tolerance grows by"},
     {param_id::stop_max_accel, 8, "rate v ramps to zero"},
     {param_id::stop_max_turn_accel, 8, "rate omega ramps to zero"},
-    {param_id::pid_hip_kp, 9, "hip proportional gain"},
-    {param_id::pid_hip_ki, 9, "hip integral gain"},
-    {param_id::pid_hip_kd, 9, "hip derivative gain"},
-    {param_id::pid_hip_tau, 9, "hip low-pass on the measured acceleration"},
-    {param_id::pid_knee_kp, 9, "knee proportional gain"},
-    {param_id::pid_knee_ki, 9, "knee integral gain"},
-    {param_id::pid_knee_kd, 9, "knee derivative gain"},
-    {param_id::pid_knee_tau, 9, "knee low-pass on the measured acceleration"},
-    {param_id::pid_wheel_kp, 9, "wheel proportional gain"},
-    {param_id::pid_wheel_ki, 9, "wheel integral gain"},
-    {param_id::pid_wheel_kd, 9, "wheel derivative gain"},
-    {param_id::pid_wheel_tau, 9, "wheel low-pass on the measured acceleration"},
-    {param_id::pid_v_max, 9, "voltage command limit"},
-    {param_id::timeout_joints, 10, "older joint feedback is stale: FAULT"},
-    {param_id::timeout_imu, 10, "an older IMU sample is stale: FAULT"},
-    {param_id::timeout_leader, 10, "an older leader measurement is not acted on; FOLLOW becomes LEADER_LOST"},
-    {param_id::timeout_command, 10, "no setpoint or heartbeat for this long in an active mode: FAULT"},
-    {param_id::stuck_rate, 11, "a joint slower than this while driven is not moving"},
-    {param_id::stuck_time, 11, "not moving for this long: stuck (FAULT)"},
-    {param_id::stuck_command_rate, 11, "smaller rate commands are not judged"},
-    {param_id::stuck_voltage, 11, "smaller voltages are not judged"},
+    {param_id::guard_stop_range, 9, "measured range at which forward motion stops (0 = off)"},
+    {param_id::guard_brake, 9, "deceleration the cap allows for: v <= sqrt(2 a (r - r_stop))"},
+    {param_id::pid_hip_kp, 10, "hip proportional gain"},
+    {param_id::pid_hip_ki, 10, "hip integral gain"},
+    {param_id::pid_hip_kd, 10, "hip derivative gain"},
+    {param_id::pid_hip_tau, 10, "hip low-pass on the measured acceleration"},
+    {param_id::pid_knee_kp, 10, "knee proportional gain"},
+    {param_id::pid_knee_ki, 10, "knee integral gain"},
+    {param_id::pid_knee_kd, 10, "knee derivative gain"},
+    {param_id::pid_knee_tau, 10, "knee low-pass on the measured acceleration"},
+    {param_id::pid_wheel_kp, 10, "wheel proportional gain"},
+    {param_id::pid_wheel_ki, 10, "wheel integral gain"},
+    {param_id::pid_wheel_kd, 10, "wheel derivative gain"},
+    {param_id::pid_wheel_tau, 10, "wheel low-pass on the measured acceleration"},
+    {param_id::pid_v_max, 10, "voltage command limit"},
+    {param_id::timeout_joints, 11, "older joint feedback is stale: FAULT"},
+    {param_id::timeout_imu, 11, "an older IMU sample is stale: FAULT"},
+    {param_id::timeout_leader, 11, "an older leader measurement is not acted on; FOLLOW becomes LEADER_LOST"},
+    {param_id::timeout_command, 11, "no setpoint or heartbeat for this long in an active mode: FAULT"},
+    {param_id::stuck_rate, 12, "a joint slower than this while driven is not moving"},
+    {param_id::stuck_time, 12, "not moving for this long: stuck (FAULT)"},
+    {param_id::stuck_command_rate, 12, "smaller rate commands are not judged"},
+    {param_id::stuck_voltage, 12, "smaller voltages are not judged"},
 };
 
 }  // namespace mht

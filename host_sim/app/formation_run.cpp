@@ -77,6 +77,16 @@ int run_formation(cli::FrontDoor& door, const RunOptions& o, const std::string& 
             throw cli::BadInput(formation_path + ": follower '" + f.name + "': faults: " + e.what());
         }
         c.faults.insert(c.faults.end(), own.begin(), own.end());
+        // A follower of a robot stops farther out (formation_geometry.hpp); --params and the
+        // follower's own "params" come after, so either can say otherwise.
+        if (f.leader_index >= 0) {
+            const ParamWrites guard = resolve_param_writes({{"guard.stop_range", kRobotStopRangeM}}, "formation");
+            c.param_writes.insert(c.param_writes.begin(), guard.begin(), guard.end());
+        }
+        if (!f.params.empty()) {
+            const ParamWrites mine = resolve_param_writes(f.params, formation_path + ": follower '" + f.name + "' params");
+            c.param_writes.insert(c.param_writes.end(), mine.begin(), mine.end());
+        }
         configs.push_back(std::move(c));
     }
     const Scenario& scenario = base.scenario;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 namespace mht::sim {
 
@@ -30,11 +31,6 @@ P to_local(const Pose2& r, P p) {
     return {c * dx + s * dy, -s * dx + c * dy};
 }
 
-bool inside(const Pose2& r, P p) {
-    const P q = to_local(r, p);
-    return std::abs(q.x) <= kFootprintHalfLengthM && std::abs(q.y) <= kFootprintHalfWidthM;
-}
-
 double point_segment(P p, P a, P b) {
     const double vx = b.x - a.x, vy = b.y - a.y;
     const double len2 = vx * vx + vy * vy;
@@ -42,11 +38,21 @@ double point_segment(P p, P a, P b) {
     return std::hypot(p.x - (a.x + t * vx), p.y - (a.y + t * vy));
 }
 
-double cross(P o, P a, P b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
-
-bool segments_cross(P a, P b, P c, P d) {
-    const double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
-    return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+// Separating axes: two rectangles are apart iff the projections on one of their four edge
+// normals do not overlap (no edge-crossing tests, which collinear edges make fragile).
+bool overlap(const Corners& a, const Corners& b) {
+    for (const Corners* c : {&a, &b})
+        for (size_t e = 0; e < 2; ++e) {
+            const P n{(*c)[e + 1].y - (*c)[e].y, (*c)[e].x - (*c)[e + 1].x};
+            double amin = INFINITY, amax = -INFINITY, bmin = INFINITY, bmax = -INFINITY;
+            for (size_t i = 0; i < 4; ++i) {
+                const double pa = a[i].x * n.x + a[i].y * n.y, pb = b[i].x * n.x + b[i].y * n.y;
+                amin = std::min(amin, pa), amax = std::max(amax, pa);
+                bmin = std::min(bmin, pb), bmax = std::max(bmax, pb);
+            }
+            if (amax < bmin || bmax < amin) return false;
+        }
+    return true;
 }
 
 // Distance from a point to a robot's footprint (0 inside).
@@ -61,17 +67,12 @@ double point_footprint(const Pose2& r, P p) {
 
 double footprint_clearance_m(const Pose2& a, const Pose2& b) {
     const Corners ca = corners(a), cb = corners(b);
-    // Two convex shapes overlap when a corner of one is inside the other or edges cross;
-    // apart, their distance is reached at a corner of one against an edge of the other.
-    for (size_t i = 0; i < 4; ++i)
-        if (inside(b, ca[i]) || inside(a, cb[i])) return 0.0;
+    if (overlap(ca, cb)) return 0.0;
+    // Apart, two convex polygons are closest at a corner of one against an edge of the other.
     double d = INFINITY;
     for (size_t i = 0; i < 4; ++i)
-        for (size_t j = 0; j < 4; ++j) {
-            if (segments_cross(ca[i], ca[(i + 1) % 4], cb[j], cb[(j + 1) % 4])) return 0.0;
-            d = std::min({d, point_segment(ca[i], cb[j], cb[(j + 1) % 4]),
-                          point_segment(cb[j], ca[i], ca[(i + 1) % 4])});
-        }
+        for (size_t j = 0; j < 4; ++j)
+            d = std::min({d, point_segment(ca[i], cb[j], cb[(j + 1) % 4]), point_segment(cb[j], ca[i], ca[(i + 1) % 4])});
     return d;
 }
 
@@ -80,12 +81,23 @@ double leader_clearance_m(const Pose2& robot, double leader_x_m, double leader_y
 }
 
 bool segment_hits_footprint(const Pose2& robot, double x0, double y0, double x1, double y1) {
-    const P a{x0, y0}, b{x1, y1};
-    if (inside(robot, a) || inside(robot, b)) return true;
-    const Corners c = corners(robot);
-    for (size_t i = 0; i < 4; ++i)
-        if (segments_cross(a, b, c[i], c[(i + 1) % 4])) return true;
-    return false;
+    // In the robot's frame the footprint is a box: clip the segment's parameter range to it.
+    const P a = to_local(robot, {x0, y0}), b = to_local(robot, {x1, y1});
+    double lo = 0.0, hi = 1.0;
+    const double d[2] = {b.x - a.x, b.y - a.y}, o[2] = {a.x, a.y};
+    const double half[2] = {kFootprintHalfLengthM, kFootprintHalfWidthM};
+    for (int k = 0; k < 2; ++k) {
+        if (std::abs(d[k]) < 1e-15) {
+            if (std::abs(o[k]) > half[k]) return false;
+            continue;
+        }
+        double t0 = (-half[k] - o[k]) / d[k], t1 = (half[k] - o[k]) / d[k];
+        if (t0 > t1) std::swap(t0, t1);
+        lo = std::max(lo, t0);
+        hi = std::min(hi, t1);
+        if (lo > hi) return false;
+    }
+    return true;
 }
 
 bool segment_hits_leader(double leader_x_m, double leader_y_m, double x0, double y0, double x1, double y1) {

@@ -21,6 +21,14 @@ inline constexpr double kFootprintHalfWidthM = kDefaultGeometry.half_track_m + k
 // The leader (a walking person carrying the target): a disc of this radius; assumed.
 inline constexpr double kLeaderRadiusM = 0.25;
 
+// The clearance a formation keeps between robots, and the proximity guard's stop range
+// (guard.stop_range) the world gives a follower of a robot: two footprints whose centres are
+// r apart are at least r - 2 x half-diagonal (2 x 0.519 m) apart whatever their headings, so
+// 1.24 m keeps kFormationClearanceM (0.2 m, the bound). A follower of the leader keeps
+// the firmware's default (0.75 m: 0.10 m from the leader's disc straight ahead).
+inline constexpr double kFormationClearanceM = 0.2;
+inline constexpr double kRobotStopRangeM = 1.24;
+
 // Distance between two robots' footprints; 0 when they touch or overlap.
 double footprint_clearance_m(const Pose2& a, const Pose2& b);
 // Distance between a robot's footprint and the leader's disc about (x, y); 0 when they touch.

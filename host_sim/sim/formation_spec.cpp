@@ -86,7 +86,7 @@ Formation parse_formation(const std::string& text, const std::string& source, co
         const std::string at = "/followers/" + std::to_string(i);
         const json& o = list[i];
         if (!o.is_object()) r.fail(at, "expected an object");
-        r.only(o, at, {"name", "follows", "range_m", "bearing_deg", "start", "faults"});
+        r.only(o, at, {"name", "follows", "range_m", "bearing_deg", "start", "faults", "params"});
         FollowerSpec s;
         s.name = r.string(o, at, "name");
         if (s.name == "leader") r.fail(at + "/name", "'leader' names the scenario's leader");
@@ -104,6 +104,15 @@ Formation parse_formation(const std::string& text, const std::string& source, co
             for (const json& spec : fl) {
                 if (!spec.is_string()) r.fail(at + "/faults", "expected a list of --fault SPECs");
                 s.faults.push_back(spec.get<std::string>());
+            }
+        }
+        if (o.contains("params")) {
+            const json& pm = o.at("params");
+            if (!pm.is_object()) r.fail(at + "/params", "expected {\"name\": value, ...}");
+            for (const auto& item : pm.items()) {
+                if (!item.value().is_number() || !std::isfinite(item.value().get<double>()))
+                    r.fail(at + "/params/" + item.key(), "expected a finite number");
+                s.params[item.key()] = item.value().get<double>();
             }
         }
         f.followers.push_back(s);

@@ -5,7 +5,8 @@
 //   {"followers": [
 //     {"name": "f1", "follows": "leader", "range_m": 1.5, "bearing_deg": 0.0},
 //     {"name": "f2", "follows": "f1", "range_m": 1.5, "bearing_deg": 0.0,
-//      "start": {"x_m": -1.5, "y_m": 0.0, "heading_deg": 0.0}, "faults": ["occlusion@5+1"]}
+//      "start": {"x_m": -1.5, "y_m": 0.0, "heading_deg": 0.0}, "faults": ["occlusion@5+1"],
+//      "params": {"lf.kp_x": 0.8}}
 //   ]}
 //
 // Without "start" a follower starts at its setpoint behind its leader's start, facing the way
@@ -16,6 +17,7 @@
 // leader's disc).
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,7 @@ struct FollowerSpec {
     double range_m = 1.0, bearing_rad = 0.0;
     Pose2 start;
     std::vector<std::string> faults;  // --fault SPECs for this robot alone
+    std::map<std::string, double> params;  // firmware parameters for this robot alone (--params' format)
 };
 
 struct Formation {

@@ -15,7 +15,7 @@ the firmware's kDegToRad), or "pi" / "-pi". The default must lie in [min, max].
 """
 
 # The next id a new parameter gets. Ids below it are taken (or retired) for good.
-NEXT_ID = 107
+NEXT_ID = 109
 # Ids of parameters that were removed: never reused.
 RETIRED_IDS = []
 
@@ -126,6 +126,13 @@ GROUPS = [
     ("stop", "the LEADER_LOST stop ramp", [
         (42, "stop.max_accel", "stop.max_accel", "0.5", "0.01", "10.0", "m/s^2", "rate v ramps to zero"),
         (43, "stop.max_turn_accel", "stop.max_turn_accel", "1.0", "0.01", "20.0", "rad/s^2", "rate omega ramps to zero"),
+    ]),
+    # r_stop 0.75 m: 0.10 m from a person-sized leader (0.25 m disc) ahead of the 0.40 m nose;
+    # a formation's follower of a robot is given 1.24 m (0.20 m between two footprints at any
+    # headings). a = 1 m/s^2: below the shapers' 3 m/s^2 brake, so the robot can follow it.
+    ("guard", "the proximity guard: forward speed capped near the leader (proximity_guard.hpp)", [
+        (107, "guard.stop_range", "guard.stop_range", "0.75", "0.0", "20.0", "m", "measured range at which forward motion stops (0 = off)"),
+        (108, "guard.brake", "guard.brake", "1.0", "0.01", "10.0", "m/s^2", "deceleration the cap allows for: v <= sqrt(2 a (r - r_stop))"),
     ]),
     # For the actuator model of the plant: a hip or knee turns ~1 rad/s at 12 V (gain
     # K ~ 1/12 (rad/s)/V), a wheel ~4.4 rad/s (K ~ 0.37), each with a first-order lag of order

@@ -6,6 +6,9 @@
 //   Entering FOLLOW or changing controller resets both, so no integral or derivative spans
 //   a gap. LEADER_LOST: v_d and omega_d ramp to zero at stop.max_accel / max_turn_accel.
 //   POSTURE: zero (the wheels only compensate).
+//   FOLLOW, either law: the proximity guard caps v_d from the frames acted on (the larger
+//     range of the last two; proximity_guard.hpp), so the robot slows and stops short of
+//     its leader.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +18,7 @@
 #include "firmware/app/stages/state_estimator.hpp"
 #include "firmware/control/enhanced_follower.hpp"
 #include "firmware/control/leader_follower.hpp"
+#include "firmware/control/proximity_guard.hpp"
 #include "firmware/core/step_io.hpp"
 #include "firmware/core/time_units.hpp"
 
@@ -42,6 +46,15 @@ public:
                 lf_.reset();
                 enh_.reset();
                 o_.limit_flags = 0;
+                seen_ = false;
+            }
+            if (leader.output().new_frame) {
+                // The guard's range: the larger of the last two frames, so one outlier frame
+                // (the enhanced law has no gate in front) cannot stop the robot; two can.
+                range_ = seen_ && previous_range_ > in.leader.value.range ? previous_range_ : in.leader.value.range;
+                previous_range_ = in.leader.value.range;
+                seen_ = true;
+                bearing_ = in.leader.value.bearing;
             }
             const uint32_t dt_us = leader.law_dt_us(first, leader_timeout_us);
             if (controller_ == ControllerKind::Enhanced) {
@@ -49,6 +62,7 @@ public:
             } else if (leader.output().new_frame) {
                 paper(in, dt_us, p);
             }
+            if (seen_ && proximity_guard(p.guard, range_, bearing_, o_.v_cmd)) return o_.limit_flags | kLimitProximity;
             return o_.limit_flags;
         }
         if (mode == Mode::LeaderLost) {
@@ -110,6 +124,8 @@ private:
     EnhancedFollower<T> enh_{};
     ControllerKind controller_ = ControllerKind::Paper;
     FollowerOutput<T> o_{};
+    bool seen_ = false;  // a frame acted on since FOLLOW began: range_, bearing_ hold it
+    T range_{}, bearing_{}, previous_range_{};
 };
 
 }  // namespace mht

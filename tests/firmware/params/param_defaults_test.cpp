@@ -136,6 +136,14 @@ constexpr Before kBefore[] = {
 };
 // clang-format on
 
+// Added since the table moved: each new parameter's row, held to the same bit-for-bit check.
+// clang-format off
+constexpr Before kAdded[] = {
+    {107, "guard.stop_range", "m", 0.75, 0, 20, 49152, 0, 1310720},
+    {108, "guard.brake", "m/s^2", 1, 0.01, 10, 65536, 655, 655360},
+};
+// clang-format on
+
 TEST(ParamDefaults, EveryIdKeepsItsNameUnitRangeAndDefaultBitForBit) {
     for (const Before& b : kBefore) {
         const mht::ParamField<Q16>* q = mht::param_by_id<Q16>(b.id);
@@ -161,6 +169,21 @@ TEST(ParamDefaults, DefaultParamsCarryTheTableDefaults) {
         EXPECT_EQ(mht::param_by_id<Q16>(b.id)->get(pq).raw(), b.default_raw) << b.name;
         const double v = mht::param_by_id<double>(b.id)->get(pd);
         EXPECT_EQ(std::memcmp(&v, &b.default_value, sizeof(double)), 0) << b.name;
+    }
+}
+
+TEST(ParamDefaults, EachAddedParameterHasItsIdNameRangeAndDefault) {
+    for (const Before& b : kAdded) {
+        const mht::ParamField<Q16>* q = mht::param_by_id<Q16>(b.id);
+        const mht::ParamField<double>* d = mht::param_by_id<double>(b.id);
+        ASSERT_NE(q, nullptr) << b.name;
+        ASSERT_NE(d, nullptr) << b.name;
+        EXPECT_STREQ(q->name, b.name);
+        EXPECT_STREQ(q->unit, b.unit) << b.name;
+        EXPECT_EQ(q->default_value.raw(), b.default_raw) << b.name;
+        EXPECT_EQ(q->min.raw(), b.min_raw) << b.name;
+        EXPECT_EQ(q->max.raw(), b.max_raw) << b.name;
+        EXPECT_EQ(std::memcmp(&d->default_value, &b.default_value, sizeof(double)), 0) << b.name;
     }
 }
 
