@@ -74,8 +74,9 @@ TEST(FormationCli, BadFilesAndUnsupportedOptionsExit2NamingTheField) {
     EXPECT_NE(r.output.find("cycle"), std::string::npos) << r.output;
 
     const std::string column = kFormations + "column3.json";
-    for (const char* extra : {"--plant mujoco", "--sensor vision", "--range 2", "--scenario ramp"}) {
-        r = run_sim("--scenario quarter_circle --formation " + column + " " + extra);
+    for (const char* extra : {"--scenario quarter_circle --plant mujoco", "--scenario quarter_circle --sensor vision",
+                              "--scenario quarter_circle --range 2", "--scenario ramp"}) {
+        r = run_sim(std::string(extra) + " --formation " + column);
         EXPECT_EQ(r.exit_code, 2) << extra << ": " << r.output;
         EXPECT_NE(r.output.find("--formation"), std::string::npos) << extra << ": " << r.output;
     }
@@ -179,7 +180,11 @@ TEST(FormationColumn, LeaderWalkingBackThroughTheColumnTouchesNoneAndAllFollowAg
         }
 }
 
-// A follower of a robot set 0.9 m behind it (footprints 0.1 m apart) is held off by its guard.
+// A follower of a robot set 0.9 m behind it (footprints 0.1 m apart) is held off by its guard:
+// inside the stop range (1.24 m, less 3 sigma of the camera's range noise: 1% + 1 cm -> 7 cm)
+// it never commands forward motion, and it never touches. It does get closer than 1.24 m: it
+// coasts a few cm after the command drops, and the one ahead backs towards it while it
+// realigns after the corner (the guard cannot make it back away; it sees nothing behind).
 TEST(FormationGuard, AFollowerSetTooCloseStopsAtTheStopRange) {
     const std::string close = write_formation("too_close", R"({"followers": [
         {"name": "f1", "follows": "leader", "range_m": 1.5, "bearing_deg": 0},
@@ -189,10 +194,15 @@ TEST(FormationGuard, AFollowerSetTooCloseStopsAtTheStopRange) {
         const SimRun r = formation("corner", close, controller, 1, "too_close");
         ASSERT_EQ(r.exit_code, 0) << r.output;
         const nlohmann::json m = read_metrics(r);
-        EXPECT_GE(m["min_clearance_m"].get<double>(), 0.2) << controller;
-        const std::vector<double> flags = column(r.out_dir + "/timeseries_f2.csv", "limit_flags");
-        EXPECT_TRUE(std::any_of(flags.begin(), flags.end(), [](double v) { return (static_cast<int>(v) & 512) != 0; }))
+        EXPECT_GT(m["min_clearance_m"].get<double>(), 0.0) << controller;
+        const std::string f2 = r.out_dir + "/timeseries_f2.csv";
+        const std::vector<double> flags = column(f2, "limit_flags"), v = column(f2, "v_cmd_mps"), range = column(f2, "range_m");
+        EXPECT_TRUE(std::any_of(flags.begin(), flags.end(), [](double f) { return (static_cast<int>(f) & 512) != 0; }))
             << controller << ": the guard (kLimitProximity) never acted";
+        double fastest_inside = 0.0;
+        for (size_t i = 0; i < v.size(); ++i)
+            if (range[i] < 1.24 - 0.07) fastest_inside = std::max(fastest_inside, v[i]);
+        EXPECT_LE(fastest_inside, 0.0) << controller << ": forward command inside the stop range";
     }
 }
 
