@@ -132,7 +132,7 @@ TEST(FormationColumn, FiveRobotsOnTheQuarterCircleNeverTouch) {
         }
 }
 
-// Fails today (the enhanced law amplifies range errors down the column: gains 1.5-2.1 at seeds
+// Fails today (the enhanced law amplifies range errors down the column: gains 1.28-2.40 at seeds
 // 1-5, host_sim/README.md "Formations"); disabled, not passed, until the law is string-stable.
 TEST(FormationColumn, DISABLED_EnhancedIsStringStableOnTheQuarterCircle) {
     for (int seed = 1; seed <= 5; ++seed) {
