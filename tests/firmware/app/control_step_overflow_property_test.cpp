@@ -55,7 +55,7 @@ constexpr int kShards = 4;
 constexpr int kVectorsPerShard = 250000;
 constexpr int kTicksPerVector = 3;
 constexpr double kSignMargin = 0.5;
-constexpr uint32_t kKnownLimitFlags = 0x1FFu;
+constexpr uint32_t kKnownLimitFlags = 0x3FFu;  // bits 0-9 (modes.hpp LimitFlag, kLimitProximity the last)
 
 struct Gen {
     std::mt19937_64 rng;
