@@ -132,15 +132,9 @@ TEST(FormationColumn, FiveRobotsOnTheQuarterCircleNeverTouch) {
         }
 }
 
-// Fails today (the enhanced law amplifies range errors down the column: gains 1.28-2.40 at seeds
-// 1-5, host_sim/README.md "Formations"); disabled, not passed, until the law is string-stable.
-TEST(FormationColumn, DISABLED_EnhancedIsStringStableOnTheQuarterCircle) {
-    for (int seed = 1; seed <= 5; ++seed) {
-        const SimRun r = formation("quarter_circle", kFormations + "column5.json", "enhanced", seed, "column5_gain");
-        ASSERT_EQ(r.exit_code, 0) << r.output;
-        EXPECT_LE(read_metrics(r)["string_gain_range"].get<double>(), 1.0) << "seed " << seed;
-    }
-}
+// Not asserted: the enhanced law's string_gain_range <= 1.0 on the 5-robot column (issue 21).
+// It measures 1.28-2.40 at seeds 1-5 (host_sim/README.md "Formations"); a disabled test would
+// count as passed, so the bound waits for a string-stable law rather than sitting here switched off.
 
 TEST(FormationWedge, EveryFollowerSettlesAndKeepsItsDistance) {
     for (const char* scenario : {"quarter_circle", "corner"})
