@@ -11,7 +11,9 @@ endif()
 add_library(mht_mujoco STATIC
     mujoco_errors.cpp
     mujoco_model.cpp
+    hydraulic_joint.cpp
     mujoco_calibration.cpp
+    mujoco_drive_fit.cpp
     mjcf_model.cpp
     mujoco_plant.cpp)
 target_include_directories(mht_mujoco PUBLIC ${PROJECT_SOURCE_DIR})

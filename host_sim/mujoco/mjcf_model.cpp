@@ -156,14 +156,14 @@ void write_leg(std::ostringstream& x, const MjcfSpec& spec, int leg) {
 
     x << "      <body name=\"" << n << "_thigh\" pos=\"" << vec({hx, hy, 0.0}) << "\">\n"
       << "        <joint name=\"" << n << "_hip\" axis=\"0 -1 0\" range=\""
-      << vec({la.hip_min_rad, la.hip_max_rad}) << "\" armature=\"" << num(c.leg.armature_kgm2)
-      << "\" damping=\"" << num(c.leg.damping_nms) << "\"/>\n"
+      << vec({la.hip_min_rad, la.hip_max_rad}) << "\" armature=\"" << num(c.columns.leg_armature_kgm2)
+      << "\"/>\n"
       << "        <geom class=\"limb\" fromto=\"" << vec({0, 0, 0, 0, 0, -g.thigh_m}) << "\" mass=\""
       << num(m.thigh_kg) << "\"/>\n"
       << "        <body name=\"" << n << "_shank\" pos=\"" << vec({0, 0, -g.thigh_m}) << "\">\n"
       << "          <joint name=\"" << n << "_knee\" axis=\"0 -1 0\" range=\""
-      << vec({la.knee_min_rad, la.knee_max_rad}) << "\" armature=\"" << num(c.leg.armature_kgm2)
-      << "\" damping=\"" << num(c.leg.damping_nms) << "\"/>\n"
+      << vec({la.knee_min_rad, la.knee_max_rad}) << "\" armature=\"" << num(c.columns.leg_armature_kgm2)
+      << "\"/>\n"
       << "          <geom class=\"limb\" fromto=\"" << vec({0, 0, 0, 0, 0, -g.shank_m}) << "\" mass=\""
       << num(m.shank_kg) << "\"/>\n"
       << "          <body name=\"" << n << "_wheel\" pos=\"" << vec({0, 0, -g.shank_m}) << "\">\n"
@@ -175,25 +175,18 @@ void write_leg(std::ostringstream& x, const MjcfSpec& spec, int leg) {
 
 void write_actuators(std::ostringstream& x, const MjcfSpec& spec) {
     const MujocoCalibration& c = spec.calibration;
-    const double kw = c.wheel.stiffness_nms;
-    const double tw = c.wheel.torque_limit_nm;
     x << "  <actuator>\n";
     for (int j = 0; j < kJointCount; ++j) {
         const std::string name = joint_name(j);
-        if (j % kJointsPerLeg != static_cast<int>(JointKind::Wheel)) {
-            // force = kp ctrl - kp q - kv qdot, ctrl = q_ref + kv / kp rate_target
-            // (mujoco_calibration.hpp, LegServoParams).
-            x << "    <general name=\"" << name << "\" joint=\"" << name << "\" gainprm=\""
-              << num(c.leg.kp_nm_per_rad) << "\" biastype=\"affine\" biasprm=\""
-              << vec({0.0, -c.leg.kp_nm_per_rad, -c.leg.kv_nms}) << "\" forcerange=\""
-              << vec({-c.leg.torque_limit_nm, c.leg.torque_limit_nm}) << "\"/>\n";
-        } else {
-            // force = gain ctrl + bias, gain = K, bias = -K qdot: a velocity servo whose K the
-            // plant rescales with the valve opening every step (mujoco_calibration.hpp).
-            x << "    <general name=\"" << name << "\" joint=\"" << name << "\" gainprm=\"" << num(kw)
-              << "\" biastype=\"affine\" biasprm=\"" << vec({0.0, 0.0, -kw}) << "\" forcerange=\""
-              << vec({-tw, tw}) << "\"/>\n";
-        }
+        // The oil column (hydraulic_joint.hpp): force = k ctrl - k q - b qdot, ctrl = q_oil +
+        // b / k qdot_oil, clamped at the relief, the stall torque.
+        const bool wheel = j % kJointsPerLeg == static_cast<int>(JointKind::Wheel);
+        const OilColumnParams& col = wheel ? c.columns.wheel : c.columns.leg;
+        const double relief = wheel ? c.wheel_drive.stall_torque_nm : c.base.leg.hydraulic.stall_torque_nm;
+        x << "    <general name=\"" << name << "\" joint=\"" << name << "\" gainprm=\""
+          << num(col.stiffness_nm_per_rad) << "\" biastype=\"affine\" biasprm=\""
+          << vec({0.0, -col.stiffness_nm_per_rad, -col.damping_nms}) << "\" forcerange=\"" << vec({-relief, relief})
+          << "\"/>\n";
     }
     x << "  </actuator>\n";
 }

@@ -1,14 +1,16 @@
 // Parameters of the MuJoCo plant ("--plant mujoco"): what the multibody model needs on top of
-// the kinematic plant's calibration (host_sim/plant/calibration.hpp), which it reuses for
-// everything both models share: the valves (full scale, dead-band, lag), the legs' full-valve
-// rate and joint limits, the wheel drives' stiffness and no-load rate (so the open-loop
-// straight speed is the calibration's target), the ground's friction and rolling resistance.
+// the calibration file (host_sim/plant/calibration.hpp), which it reuses for everything both
+// models share: the valves (rail, dead-band, spool bandwidth), the legs' hydraulics and joint
+// limits, the leakages, the wheel inertia, the ground's friction and rolling resistance, the
+// open-loop targets. Its own: body masses, the oil columns, the contact solver's settings, and
+// the wheel motors' no-load rate and stall torque solved for its contact.
 //
 // Masses: the robot weighs RobotGeometry::mass_kg (40 kg) in total, split into the chassis and
 // four legs (thigh, shank, wheel); the plant checks the sum against the model.
 #pragma once
 
 #include "firmware/robot/robot_model.hpp"
+#include "host_sim/mujoco/hydraulic_joint.hpp"
 #include "host_sim/plant/calibration.hpp"
 
 namespace mht::mujoco {
@@ -23,34 +25,18 @@ struct BodyMasses {
     double limb_radius_m = 0.025;
 };
 
-// Hips and knees: a hydraulic cylinder behind a flow valve moves its joint at a rate set by
-// the valve opening whatever the load, up to the relief pressure; with the valve closed the
-// trapped oil holds the joint. The cylinder's position is the integral of the flow, so in
-// MuJoCo the servo tracks an integrated reference q_ref (q_ref += rate_target dt, stopped at
-// the joint limits and never more than the relief deflection away from q):
-//   torque = kp (q_ref - q) + kv (rate_target - qdot), clamped at the relief torque.
-// kp is the oil column's stiffness (the robot's weight deflects a joint by ~1 mrad, and does
-// not make it drift as a pure velocity servo would); kv damps it.
-struct LegServoParams {
-    double kp_nm_per_rad = 20000.0;
-    double kv_nms = 500.0;
-    double torque_limit_nm = 400.0;  // relief valve
-    double armature_kgm2 = 0.02;     // reflected inertia of the cylinder
-    double damping_nms = 0.0;
-};
-
-// Wheel drives: the kinematic plant's hydraulic motor (stiffness, no-load rate, relief torque),
-// with one addition the multibody model needs: the valve's flow-pressure coefficient scales
-// with its opening (a closed-centre valve's flow is q = K_q x sqrt(dP)), so the droop
-// stiffness is stiffness / |opening|, capped at closed_stiffness_nms. A closed valve
-// therefore locks the motor up to its leakage, which is what holds a stopped robot on the
-// ramp; at full opening the drive is exactly the kinematic plant's.
-struct WheelServoParams {
-    double closed_stiffness_nms = 400.0;
-    double stiffness_nms = 4.0;    // droop stiffness at full opening
-    double max_rate_radps = 0.0;   // no-load rate at full opening (mujoco_calibration())
-    double torque_limit_nm = 0.0;  // relief torque (mujoco_calibration())
-    // (The wheel joint's armature makes wheel + motor the calibration's inertia_kgm2.)
+// Hips, knees and wheel motors are the calibration's electro-hydraulic joints (valve, orifice
+// law, leakage, relief at the stall torque: hydraulic_joint.hpp). What MuJoCo adds is the oil
+// column between valve and joint, a spring k with a damper b (hydraulic_joint.hpp):
+//   * legs: k = 2e4 N m/rad (the robot's weight deflects a joint by ~1 mrad), b = 500 N m s/rad;
+//     the shank's reflected cylinder inertia as the joint's armature;
+//   * wheels: k = 500 N m/rad (a 1.7 N m ramp load winds the column 3 mrad, 0.3 mm at the
+//     rim), b = 12 N m s/rad (damping ratio ~0.7 of the wheel + a quarter of the robot on it).
+// Both keep the explicit pressure feedback stable at 1 ms: k dt w_0 / (2 tau_stall) ~ 0.1-0.4.
+struct JointColumns {
+    OilColumnParams leg{20000.0, 500.0};
+    OilColumnParams wheel{500.0, 12.0};
+    double leg_armature_kgm2 = 0.02;
 };
 
 // What meets the ground: see mjcf_model.cpp.
@@ -74,24 +60,34 @@ struct ContactParams {
 };
 
 struct MujocoCalibration {
-    mht::sim::PlantCalibration base;  // valves, limits, drive, targets (physical or lms)
+    mht::sim::PlantCalibration base;  // the calibration file: valves, legs, leakage, limits, targets
+    // The wheel motors: base.wheel.hydraulic with the no-load rate and stall torque solved for
+    // MuJoCo's Coulomb contact from the same open-loop targets (mujoco_drive_limits()).
+    mht::sim::HydraulicParams wheel_drive;
     BodyMasses masses;
-    LegServoParams leg;
-    WheelServoParams wheel;
+    JointColumns columns;
     ContactParams contact;
     double timestep_s = 0.001;
-    double settle_s = 1.0;  // at construction, wheels locked, before time 0
+    double settle_s = 1.0;  // at construction, valves closed, before time 0
     int max_contacts = 64;
     int max_constraint_rows = 600;
 };
 
-// Relief torque over what a Coulomb skid-steer turn needs in the ramp posture.
-inline constexpr double kReliefMargin = 1.5;
+// Solves the wheel motors' no-load rate and stall torque for an ideal Coulomb contact so the
+// open-loop targets hold (steering posture, full command): straight at base.target_speed_mps,
+// turning in place at base.target_turn_rate_radps (mujoco_calibration.cpp gives the equations).
+// The starting point of fit_mujoco_drive() (mujoco_drive_fit.hpp).
+mht::sim::HydraulicParams mujoco_drive_limits(const mht::sim::PlantCalibration& base, const ContactParams& contact,
+                                              const RobotGeometry& geometry);
 
-// The MuJoCo counterpart of a kinematic calibration: same targets, same hydraulics, its
-// own contact model; the wheel drives' no-load rate is re-derived for the contact's rolling
-// resistance so the open-loop straight speed is base.target_speed_mps, and their relief
-// torque is sized for Coulomb skid-steering (mujoco_calibration.cpp).
+// The no-load rate at which the motor, at stall torque h.stall_torque_nm, drives straight at
+// `speed_mps` against the rolling torque.
+double mujoco_no_load_rate(const mht::sim::HydraulicParams& h, double speed_mps, double rolling_torque_nm,
+                           const RobotGeometry& geometry);
+
+// The MuJoCo counterpart of a calibration file: same valves, legs and targets, its own contact
+// and oil columns, the wheel drive re-derived for the contact (fitted by simulation to the turn
+// target: mujoco_drive_fit.hpp; ~0.5 s of CPU the first time per calibration and process).
 MujocoCalibration mujoco_calibration(const mht::sim::PlantCalibration& base,
                                      const RobotGeometry& geometry = kDefaultGeometry);
 

@@ -11,8 +11,6 @@ namespace mht::mujoco {
 
 namespace {
 
-bool is_wheel(size_t joint) { return joint % kJointsPerLeg == static_cast<size_t>(JointKind::Wheel); }
-
 const char* const kThighNames[kLegCount] = {"FL_thigh", "FR_thigh", "RL_thigh", "RR_thigh"};
 const char* const kWheelNames[kLegCount] = {"FL_wheel", "FR_wheel", "RL_wheel", "RR_wheel"};
 
@@ -57,8 +55,8 @@ MujocoPlant::MujocoPlant(const MujocoCalibration& calibration, const RobotGeomet
             mht::sim::leg_inverse(geometry_, mht::sim::posture_wheel_point(geometry_, initial_posture, is_front(l)));
         d->qpos[qpos_adr_[static_cast<size_t>(3 * leg)]] = a.hip_rad;
         d->qpos[qpos_adr_[static_cast<size_t>(3 * leg + 1)]] = a.knee_rad;
-        q_ref_[static_cast<size_t>(3 * leg)] = a.hip_rad;
-        q_ref_[static_cast<size_t>(3 * leg + 1)] = a.knee_rad;
+        joints_[static_cast<size_t>(3 * leg)].reset(a.hip_rad);
+        joints_[static_cast<size_t>(3 * leg + 1)].reset(a.knee_rad);
         const mht::sim::LegPoint p = mht::sim::leg_forward(geometry_, a.hip_rad, a.knee_rad);
         wheels[static_cast<size_t>(leg)] = {(is_front(l) ? geometry_.hip_x_m : -geometry_.hip_x_m) + p.x_m,
                                             (is_left(l) ? geometry_.hip_y_m : -geometry_.hip_y_m), p.z_m};
@@ -92,30 +90,17 @@ void MujocoPlant::step_once(double h) {
     const auto& base = calibration_.base;
     m->opt.timestep = h;
     for (size_t j = 0; j < static_cast<size_t>(kJointCount); ++j) {
-        const bool wheel = is_wheel(j);
-        const mht::sim::ValveParams& vp = wheel ? base.wheel.hydraulic.valve : base.leg.hydraulic.valve;
-        const double alpha = 1.0 - std::exp(-h * 2.0 * M_PI * vp.bandwidth_hz);
-        valve_[j] += alpha * (mht::sim::valve_command(volts_[j], vp) - valve_[j]);
-        if (!wheel) {
-            // The cylinder's position integrates the flow; it stops at the joint's range and
-            // cannot run ahead of the joint by more than the relief deflection.
-            const LegServoParams& ls = calibration_.leg;
-            const double rate = valve_[j] * base.leg.hydraulic.no_load_rate_radps;
-            const double q = d->qpos[qpos_adr_[j]];
-            const double slack = ls.torque_limit_nm / ls.kp_nm_per_rad;
-            const bool hip = j % kJointsPerLeg == static_cast<size_t>(JointKind::Hip);
-            const double lo = hip ? base.leg.hip_min_rad : base.leg.knee_min_rad;
-            const double hi = hip ? base.leg.hip_max_rad : base.leg.knee_max_rad;
-            q_ref_[j] = std::clamp(std::clamp(q_ref_[j] + rate * h, lo, hi), q - slack, q + slack);
-            d->ctrl[j] = q_ref_[j] + ls.kv_nms / ls.kp_nm_per_rad * rate;
+        const double q = d->qpos[qpos_adr_[j]];
+        const double qdot = d->qvel[dof_adr_[j]];
+        const JointKind kind = static_cast<JointKind>(j % kJointsPerLeg);
+        if (kind == JointKind::Wheel) {
+            d->ctrl[j] = joints_[j].step(volts_[j], calibration_.wheel_drive, calibration_.columns.wheel, q, qdot, h);
             continue;
         }
-        // The valve's flow-pressure coefficient scales with its opening (mujoco_calibration.hpp).
-        const double k = std::min(calibration_.wheel.stiffness_nms / std::max(std::abs(valve_[j]), 1e-12),
-                                  calibration_.wheel.closed_stiffness_nms);
-        m->actuator_gainprm[j * mjNGAIN + 0] = k;
-        m->actuator_biasprm[j * mjNBIAS + 2] = -k;
-        d->ctrl[j] = valve_[j] * calibration_.wheel.max_rate_radps;
+        const bool hip = kind == JointKind::Hip;
+        d->ctrl[j] = joints_[j].step(volts_[j], base.leg.hydraulic, calibration_.columns.leg, q, qdot, h,
+                                     hip ? base.leg.hip_min_rad : base.leg.knee_min_rad,
+                                     hip ? base.leg.hip_max_rad : base.leg.knee_max_rad);
     }
     try {
         mj_step(m, d);
@@ -176,7 +161,8 @@ void MujocoPlant::refresh_state(double dt_s) {
     for (size_t j = 0; j < static_cast<size_t>(kJointCount); ++j) {
         s.q[j] = d->qpos[qpos_adr_[j]];
         s.qdot[j] = d->qvel[dof_adr_[j]];
-        s.valve[j] = valve_[j];
+        s.valve[j] = joints_[j].opening();
+        s.pressure[j] = joints_[j].pressure();
     }
     for (size_t leg = 0; leg < static_cast<size_t>(kLegCount); ++leg)
         s.drive_torque_nm[leg] = d->actuator_force[3 * leg + 2];
@@ -233,8 +219,11 @@ std::vector<double> MujocoPlant::snapshot() const {
     std::vector<double> out(d->qpos, d->qpos + m->nq);
     out.insert(out.end(), d->qvel, d->qvel + m->nv);
     out.insert(out.end(), d->qacc_warmstart, d->qacc_warmstart + m->nv);
-    out.insert(out.end(), valve_.begin(), valve_.end());
-    out.insert(out.end(), q_ref_.begin(), q_ref_.end());
+    for (const HydraulicJoint& j : joints_) {
+        out.push_back(j.opening());
+        out.push_back(j.oil_position());
+        out.push_back(j.pressure());
+    }
     out.push_back(d->time);
     return out;
 }

@@ -3,14 +3,15 @@
 //
 // Per MuJoCo step (1 ms, or dt / ceil(dt / 1 ms) so an advance() lands exactly on its end
 // time as the kinematic plant's substeps do):
-//   * each joint's valve opening follows its dead-banded, saturated voltage through the
-//     calibration's first-order lag (the kinematic plant's valve model);
-//   * hips and knees: rate target = opening x full-valve rate, integrated into the cylinder's
-//     position and realised by a stiff servo clamped at the relief torque
-//     (mujoco_calibration.hpp); the joint limits are MuJoCo joint ranges;
-//   * wheels: rate target = opening x no-load rate, drive torque = K / |opening| x rate error,
-//     clamped at the relief torque; everything else (traction, skid, rolling resistance, the
-//     chassis' height, pitch and roll) is the contact solver's.
+//   * all 12 joints are the calibration's electro-hydraulic joints (hydraulic_joint.hpp): the
+//     spool lags its dead-banded, saturated voltage; the orifice law gives the oil's rate for
+//     the load pressure the joint's torque on the last step implies, less the leakage; the oil
+//     column turns it into the actuator's torque, relieved at the stall torque. Hips and knees
+//     use the file's leg hydraulics, wheels the file's valve and leakage with the no-load rate
+//     and stall torque solved for this contact (mujoco_calibration.hpp); the joint limits are
+//     MuJoCo joint ranges;
+//   * everything else (traction, skid, rolling resistance, the chassis' height, pitch and roll,
+//     the loads on the joints) is the contact solver's.
 // Truth for the sensors: the chassis pose from the free joint; body rates and specific force
 // from MuJoCo's gyro and accelerometer at the chassis centre, averaged over the last 10 ms
 // (a MEMS IMU's digital low-pass; the raw accelerometer carries the contact's 1 kHz chatter).
@@ -25,6 +26,7 @@
 
 #include "firmware/robot/robot_model.hpp"
 #include "host_sim/mujoco/mujoco_calibration.hpp"
+#include "host_sim/mujoco/hydraulic_joint.hpp"
 #include "host_sim/mujoco/mujoco_errors.hpp"
 #include "host_sim/mujoco/mujoco_model.hpp"
 #include "host_sim/plant/plant.hpp"
@@ -58,7 +60,8 @@ public:
     const MujocoCalibration& calibration() const { return calibration_; }
     const mjModel* model() const { return model_.get(); }
     const mjData* data() const { return data_.get(); }
-    // Full-state snapshot, for bit-identity checks: qpos, qvel, act and valve openings.
+    // Full-state snapshot, for bit-identity checks: qpos, qvel, warm start, and each joint's
+    // spool opening, oil position and load pressure.
     std::vector<double> snapshot() const;
 
 private:
@@ -80,8 +83,7 @@ private:
 
     PlantState state_;
     JointArray volts_{};
-    JointArray valve_{};
-    JointArray q_ref_{};  // hip and knee cylinder positions (wheels: unused)
+    std::array<HydraulicJoint, kJointCount> joints_{};
     // The last 10 IMU samples (gyro xyz, accel xyz), a ring.
     static constexpr int kImuWindow = 10;
     std::array<std::array<double, 6>, kImuWindow> imu_ring_{};

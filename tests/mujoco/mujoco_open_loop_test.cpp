@@ -14,14 +14,34 @@ using namespace mht::sim;
 using namespace mht::mujoco;
 using namespace mht::mujoco::testing;
 
-TEST(MujocoOpenLoop, FullCommandStraightSpeedMatchesThePhysicalCalibration) {
-    const PlantCalibration physical = physical_calibration();
-    MujocoPlant plant(mujoco_calibration(physical), kDefaultGeometry, TerrainProfile::flat(), kSteeringPosture);
-    const OpenLoopMeans m = run_open_loop(plant, wheel_volts(kFullVolts, kFullVolts), 1.5, 1.0);
-    std::printf("mujoco physical straight: %.4f m/s (target %.2f), yaw %.4f deg/s\n", m.v_mps,
-                physical.target_speed_mps, m.omega_radps * kRadToDeg);
-    EXPECT_NEAR(m.v_mps, physical.target_speed_mps, 0.02 * physical.target_speed_mps);
-    EXPECT_NEAR(m.omega_radps * kRadToDeg, 0.0, 0.1);
+// The calibrations' open-loop targets (steering posture, full command; paper section IV.A):
+// physical 0.44 m/s, 18 deg/s; lms 1.4 m/s, 22 deg/s. The straight speed is solved exactly
+// (2%, as the drive's rolling-resistance equation is exact); the turn rate is fitted by
+// simulation (mujoco_drive_fit.hpp) and held here to the kinematic plant's 10% on a separate run.
+TEST(MujocoOpenLoop, FullCommandStraightSpeedMatchesEachCalibration) {
+    for (const PlantCalibration& base : {physical_calibration(), lms_calibration()}) {
+        MujocoPlant plant(mujoco_calibration(base), kDefaultGeometry, TerrainProfile::flat(), kSteeringPosture);
+        const OpenLoopMeans m = run_open_loop(plant, wheel_volts(kFullVolts, kFullVolts), 1.5, 1.0);
+        std::printf("mujoco %s straight: %.4f m/s (target %.2f), yaw %.4f deg/s\n", base.name.c_str(), m.v_mps,
+                    base.target_speed_mps, m.omega_radps * kRadToDeg);
+        EXPECT_NEAR(m.v_mps, base.target_speed_mps, 0.02 * base.target_speed_mps) << base.name;
+        EXPECT_NEAR(m.omega_radps * kRadToDeg, 0.0, 0.1) << base.name;
+    }
+}
+
+TEST(MujocoOpenLoop, FullCommandTurnInPlaceMatchesEachCalibration) {
+    for (const PlantCalibration& base : {physical_calibration(), lms_calibration()})
+        for (const double left : {-kFullVolts, kFullVolts}) {  // left turn, then right turn
+            const MujocoCalibration cal = mujoco_calibration(base);
+            MujocoPlant plant(cal, kDefaultGeometry, TerrainProfile::flat(), kSteeringPosture);
+            const OpenLoopMeans m = run_open_loop(plant, wheel_volts(left, -left), 1.5, 2.0);
+            std::printf("mujoco %s turn in place: %+.2f deg/s (target %.1f), achieved / eq. 2 %.3f; drive: no-load "
+                        "%.3f rad/s, stall %.3f N m\n",
+                        base.name.c_str(), m.omega_radps * kRadToDeg, base.target_turn_rate_radps * kRadToDeg,
+                        m.turn_ratio(), cal.wheel_drive.no_load_rate_radps, cal.wheel_drive.stall_torque_nm);
+            const double expected = (left < 0.0 ? 1.0 : -1.0) * base.target_turn_rate_radps;
+            EXPECT_NEAR(m.omega_radps, expected, 0.1 * base.target_turn_rate_radps) << base.name;
+        }
 }
 
 TEST(MujocoOpenLoop, ReverseIsTheMirrorOfForward) {
@@ -53,33 +73,48 @@ TurnFigures turn_in_place(const PostureSpec& posture) {
     return {m.turn_ratio(), k.turn_ratio(), m.omega_radps * kRadToDeg};
 }
 
+// The paper chose the steering posture "since it allows the robot to turn in both simulation and
+// experiments" (section IV.A): the long separation turns far worse, or not at all.
 TEST(MujocoOpenLoop, TheLongWheelSeparationTurnsMarkedlyWorse) {
     const TurnFigures steering = turn_in_place(kSteeringPosture);  // 0.450 m
     const TurnFigures ramp = turn_in_place(kRampPosture);          // 0.930 m
-    // Both postures turn (counter-clockwise, left wheels back), neither as eq. 2 says.
+    // The steering posture turns (counter-clockwise, left wheels back), not as eq. 2 says.
     EXPECT_GT(steering.mujoco_dps, 1.0);
-    EXPECT_GT(ramp.mujoco_dps, 0.1);
     EXPECT_LT(steering.mujoco_ratio, 0.9);
-    // Markedly: the long separation achieves under half the short one's fraction.
+    // Markedly: the long separation achieves under half the short one's fraction, and does not
+    // turn the wrong way.
     EXPECT_LT(ramp.mujoco_ratio, 0.5 * steering.mujoco_ratio);
-    EXPECT_GT(ramp.mujoco_ratio, 0.0);
+    EXPECT_GE(ramp.mujoco_dps, 0.0);
 }
 
-TEST(MujocoOpenLoop, BrakedRobotOnTheRampCreepsAtMostOneMillimetrePerSecond) {
-    // The whole robot on the slope: foot 2 m behind it, 6 m long. Valves closed.
-    MujocoPlant plant(mujoco_calibration(physical_calibration()), kDefaultGeometry,
-                      TerrainProfile::ramp(-2.0, 10.0, 6.0), kRampPosture);
-    EXPECT_LT(plant.state().attitude.pitch_rad, -0.15);  // it stands on the slope, nose up
-    const JointArray closed{};
-    for (int k = 0; k < 50; ++k) plant.advance(0.01);  // the settle's transient
-    const PlantState before = plant.state();
-    const double seconds = 2.0;
-    run_open_loop(plant, closed, 0.0, seconds);
-    const PlantState& after = plant.state();
-    const double creep = std::hypot(after.x_m - before.x_m, after.y_m - before.y_m) / seconds;
-    std::printf("braked on the 10 deg ramp: creep %.3f mm/s (x %+.4f mm)\n", creep * 1e3,
-                (after.x_m - before.x_m) * 1e3);
-    EXPECT_LE(creep, 1e-3);
+// A closed valve holds (issue 14, Done when): with no command on the 10 deg ramp the robot
+// creeps <= 1 mm/s and sinks <= 1 mm/s, both calibrations, ramp and steering postures. Only the
+// valves' leakage lets it move (hydraulic_actuator.hpp).
+TEST(MujocoClosedValves, HoldTheRobotOnTheRamp) {
+    for (const PlantCalibration& base : {physical_calibration(), lms_calibration()})
+        for (const PostureSpec& posture : {kRampPosture, kSteeringPosture}) {
+            // The whole robot on the slope: foot 2 m behind it, 6 m long.
+            MujocoPlant plant(mujoco_calibration(base), kDefaultGeometry, TerrainProfile::ramp(-2.0, 10.0, 6.0),
+                              posture);
+            EXPECT_LT(plant.state().attitude.pitch_rad, -0.15) << base.name;  // it stands on the slope, nose up
+            const JointArray closed{};
+            run_open_loop(plant, closed, 2.0, 0.0);  // the settle's transient
+            const PlantState before = plant.state();
+            const double height0 = plant.posture_height_m();
+            const double seconds = 5.0;
+            run_open_loop(plant, closed, 0.0, seconds);
+            const PlantState& after = plant.state();
+            const double creep = std::hypot(after.x_m - before.x_m, after.y_m - before.y_m,
+                                            after.attitude.height_m - before.attitude.height_m) / seconds;
+            // Sinking: the chassis coming down towards the slope, its height above the ground
+            // under the hips (posture height) falling.
+            const double sink = std::abs(plant.posture_height_m() - height0) / seconds;
+            std::printf("%s sep %.2f, valves closed on the 10 deg ramp: creep %.3f mm/s (x %+.4f mm), sink %.3f mm/s\n",
+                        base.name.c_str(), posture.wheel_separation_m, creep * 1e3, (after.x_m - before.x_m) * 1e3,
+                        sink * 1e3);
+            EXPECT_LE(creep, 1e-3) << base.name << " sep " << posture.wheel_separation_m;
+            EXPECT_LE(sink, 1e-3) << base.name << " sep " << posture.wheel_separation_m;
+        }
 }
 
 }  // namespace
