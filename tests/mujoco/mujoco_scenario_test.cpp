@@ -3,7 +3,9 @@
 // timeseries.csv and metrics.json, wall time aside).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "tests/scenario/scenario_support.hpp"
 
@@ -36,6 +38,37 @@ TEST(MujocoScenario, QuarterCircleWithThePaperControllerSettles) {
     // The multibody robot resists skid-steering: it lags the leader by more than it reaches
     // the setpoint by, as the paper's simulation did.
     EXPECT_GT(num(m, "max_bearing_error_deg"), 10.0);
+}
+
+// Issue 14, item 3: the paper's controller on the MuJoCo twin lands within +-30% of the
+// physical robot's quarter circle (paper Fig. 9: max range error 0.42 m, max bearing error
+// 22 deg, back at the setpoint 10 s after the leader stops), every seed 1-5.
+TEST(MujocoScenario, QuarterCircleWithThePaperControllerIsWithinThirtyPercentOfTheRobot) {
+    struct Band {
+        const char* key;
+        double paper;
+    };
+    const Band bands[] = {{"max_range_error_m", 0.42}, {"max_bearing_error_deg", 22.0}, {"settle_time_s", 10.0}};
+    std::vector<std::vector<double>> figures(3);
+    for (int seed = 1; seed <= 5; ++seed) {
+        const json m = run_ok("--scenario quarter_circle --plant mujoco --controller paper --calibration physical --seed " +
+                                  std::to_string(seed),
+                              "mujoco_quarter_circle_band_" + std::to_string(seed));
+        ASSERT_TRUE(m.is_object());
+        for (size_t i = 0; i < 3; ++i) {
+            const json& v = m[bands[i].key];
+            const double x = v.is_null() ? INFINITY : v.get<double>();  // never settled
+            figures[i].push_back(x);
+            EXPECT_NEAR(x, bands[i].paper, 0.3 * bands[i].paper) << bands[i].key << ", seed " << seed;
+        }
+    }
+    for (size_t i = 0; i < 3; ++i) {
+        std::vector<double> f = figures[i];
+        std::sort(f.begin(), f.end());
+        std::printf("quarter_circle/mujoco/paper %s: median %.3f, worst %.3f (robot %.2f +-30%%)\n", bands[i].key, f[2],
+                    std::abs(f.front() - bands[i].paper) > std::abs(f.back() - bands[i].paper) ? f.front() : f.back(),
+                    bands[i].paper);
+    }
 }
 
 TEST(MujocoScenario, RampWithThePaperControllerSettlesLevelAndAtHeight) {
