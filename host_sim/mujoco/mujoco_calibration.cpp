@@ -1,10 +1,10 @@
 #include "host_sim/mujoco/mujoco_calibration.hpp"
 
 #include <cmath>
-#include <stdexcept>
 
 #include "firmware/robot/conventions.hpp"
 #include "host_sim/mujoco/mujoco_drive_fit.hpp"
+#include "host_sim/mujoco/mujoco_errors.hpp"
 
 namespace mht::mujoco {
 
@@ -46,7 +46,7 @@ mht::sim::HydraulicParams mujoco_drive_limits(const mht::sim::PlantCalibration& 
         h.no_load_rate_radps = mujoco_no_load_rate(h, v, rolling, g);
         const double p_turn = mht::sim::hydraulic_pressure_for_rate(h, 1.0, turn_rate);
         if (!(p_turn > 0.0 && p_turn < 1.0))
-            throw std::logic_error("calibration " + base.name + ": the MuJoCo turn target needs no load or more than stall");
+            throw MujocoError("calibration " + base.name + ": the turn target needs no load or more than stall on MuJoCo");
         const double next = turn_torque / p_turn;
         if (std::abs(next - h.stall_torque_nm) < 1e-12 * next) break;
         h.stall_torque_nm = next;

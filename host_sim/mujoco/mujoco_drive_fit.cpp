@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -78,9 +77,14 @@ mht::sim::HydraulicParams fit_mujoco_drive(const MujocoCalibration& cal, const R
         b = next;
         fb = turn_at(b);
     }
-    if (!(std::abs(fb) <= kTurnFitTolerance * target))
-        throw std::runtime_error("calibration " + cal.base.name + ": no MuJoCo wheel-drive stall torque turns at the " +
-                                 "target rate (closest " + std::to_string(b) + " N m)");
+    if (!(std::abs(fb) <= kTurnFitTolerance * target)) {
+        char what[200];
+        std::snprintf(what, sizeof what,
+                      "calibration %s: no wheel-drive stall torque turns the MuJoCo robot in place at %.1f deg/s "
+                      "(the target; %.1f deg/s at %.1f N m)",
+                      cal.base.name.c_str(), target * 180.0 / M_PI, (fb + target) * 180.0 / M_PI, b);
+        throw MujocoError(what);
+    }
     turn_at(b);
     cache.emplace(key, trial.wheel_drive);
     return trial.wheel_drive;

@@ -1,7 +1,10 @@
 // MuJoCo's failures arrive as MujocoError, never as exit(): a model that does not compile, a
-// full contact buffer, a fatal engine error inside mj_step, and a plant used after one.
+// full contact buffer, a fatal engine error inside mj_step, a plant used after one, and a
+// calibration whose turn target the MuJoCo drive cannot meet.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <functional>
 #include <string>
 
@@ -70,6 +73,18 @@ TEST(MujocoErrors, BadNumbersInTheStateAreReportedNotSilentlyReset) {
     EXPECT_NE(what.find("diverged"), std::string::npos) << what;
     const std::string later = message_of([&] { plant.advance(0.01); });
     EXPECT_NE(later.find("earlier MuJoCo error"), std::string::npos) << later;
+}
+
+// A calibration whose open-loop turn target no drive meets on this contact (a file's values are
+// only bounded one by one) is refused with a message naming the calibration, so mht_sim exits 2.
+TEST(MujocoErrors, AnUnreachableTurnTargetIsAClearError) {
+    for (const double turn_dps : {400.0, 45.0}) {  // beyond the no-load rate; beyond what MuJoCo turns
+        PlantCalibration base = physical_calibration();
+        base.target_turn_rate_radps = turn_dps * M_PI / 180.0;
+        const std::string what = message_of([&] { mujoco_calibration(base); });
+        std::printf("%.0f deg/s: %s\n", turn_dps, what.c_str());
+        EXPECT_NE(what.find("calibration physical"), std::string::npos) << turn_dps << ": " << what;
+    }
 }
 
 }  // namespace
