@@ -7,28 +7,24 @@ find_package(CLI11 REQUIRED)
 add_library(mht_host_warnings INTERFACE)
 target_compile_options(mht_host_warnings INTERFACE -Wall -Wextra -Wshadow)
 
-# The built-in scenarios: host_sim/scenarios/*.json compiled into the program, so
-# `--scenario NAME` works from any directory. Editing a file re-runs CMake.
-file(GLOB MHT_SCENARIO_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*.json)
-set(MHT_BUILTIN_SCENARIOS "")
-foreach(file ${MHT_SCENARIO_FILES})
-    get_filename_component(name ${file} NAME_WE)
-    file(READ ${file} text)
-    string(APPEND MHT_BUILTIN_SCENARIOS "    {\"${name}\", R\"mhtjson(${text})mhtjson\"},\n")
-    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
-endforeach()
-configure_file(scenario/builtin_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp @ONLY)
-
-# The built-in plant calibrations: host_sim/plant/calibrations/*.json, compiled in the same way.
-file(GLOB MHT_CALIBRATION_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plant/calibrations/*.json)
-set(MHT_BUILTIN_CALIBRATIONS "")
-foreach(file ${MHT_CALIBRATION_FILES})
-    get_filename_component(name ${file} NAME_WE)
-    file(READ ${file} text)
-    string(APPEND MHT_BUILTIN_CALIBRATIONS "    {\"${name}\", R\"mhtjson(${text})mhtjson\"},\n")
-    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
-endforeach()
-configure_file(plant/builtin_calibrations.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_calibrations.cpp @ONLY)
+# JSON files compiled into the programs as {"name", R"(text)"} rows: TEMPLATE's @VAR@ gets
+# the rows of DIR/*.json, written to OUTPUT. Editing a file re-runs CMake.
+function(mht_embed_json dir template var output)
+    file(GLOB files CONFIGURE_DEPENDS ${dir}/*.json)
+    set(${var} "")
+    foreach(file ${files})
+        get_filename_component(name ${file} NAME_WE)
+        file(READ ${file} text)
+        string(APPEND ${var} "    {\"${name}\", R\"mhtjson(${text})mhtjson\"},\n")
+        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+    endforeach()
+    configure_file(${template} ${output} @ONLY)
+endfunction()
+# The built-in scenarios (`--scenario NAME` works from any directory) and plant calibrations.
+mht_embed_json(${CMAKE_CURRENT_SOURCE_DIR}/scenarios scenario/builtin_scenarios.cpp.in
+               MHT_BUILTIN_SCENARIOS ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)
+mht_embed_json(${CMAKE_CURRENT_SOURCE_DIR}/plant/calibrations plant/builtin_calibrations.cpp.in
+               MHT_BUILTIN_CALIBRATIONS ${CMAKE_CURRENT_BINARY_DIR}/builtin_calibrations.cpp)
 
 # Plant, sensors, scenarios, metrics and outputs: everything but the HAL and main().
 add_library(mht_sim_core STATIC
@@ -39,6 +35,10 @@ add_library(mht_sim_core STATIC
     plant/hydraulic_actuator.cpp
     plant/chassis_contact.cpp
     plant/skid_steer_plant.cpp
+    plant/height_field.cpp
+    plant/terrain_distance.cpp
+    plant/ground_truth.cpp
+    plant/kinematic_ground_truth.cpp
     scenario/json_locate.cpp
     scenario/leader_path.cpp
     scenario/scenario_json.cpp
@@ -46,7 +46,9 @@ add_library(mht_sim_core STATIC
     ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp
     sim/sim_session.cpp
     sim/metrics.cpp
+    sim/param_overrides.cpp
     sim/run_outputs.cpp
+    sim/run_output_writer.cpp
     faults/fault_spec_parser.cpp
     faults/fault_plan.cpp
     faults/leader_fault_filter.cpp
@@ -62,28 +64,21 @@ target_link_libraries(mht_sim_hal PRIVATE mht_sim_core mht_host_warnings)
 add_executable(mht_sim app/mht_sim_main.cpp $<TARGET_OBJECTS:mht_sim_hal>)
 target_link_libraries(mht_sim PRIVATE mht_sim_core mht_firmware CLI11::CLI11 mht_host_warnings)
 
-# The globbed tests/unit/{plant,scenario}_*_test.cpp and tests/bench/sim_bench.cpp need the
-# simulator library; tests/CMakeLists.txt links only the firmware, so link it here once the
-# whole tree has been read (the test targets are created after this directory).
+# tests/bench/sim_bench.cpp needs the simulator library; tests/bench links only the firmware,
+# so link it here once the whole tree has been read (the bench targets are created later).
+# The tests of host_sim/<folder>/ link it themselves (tests/host_sim/<folder>/CMakeLists.txt).
 function(mht_link_sim_tests)
-    file(GLOB sim_tests ${PROJECT_SOURCE_DIR}/tests/unit/plant_*_test.cpp
-                        ${PROJECT_SOURCE_DIR}/tests/unit/scenario_*_test.cpp
-                        ${PROJECT_SOURCE_DIR}/tests/bench/sim_bench.cpp)
-    foreach(src ${sim_tests})
-        get_filename_component(name ${src} NAME_WE)
-        if(TARGET ${name})
-            target_link_libraries(${name} PRIVATE mht_sim_core)
-        endif()
-    endforeach()
     if(TARGET sim_bench)
+        target_link_libraries(sim_bench PRIVATE mht_sim_core)
         add_dependencies(sim_bench mht_sim)
         target_compile_definitions(sim_bench PRIVATE MHT_SIM_PATH="$<TARGET_FILE:mht_sim>")
     endif()
 endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL mht_link_sim_tests)
 
-# Closed-loop scenario tests (they run mht_sim and read metrics.json).
-add_subdirectory(${PROJECT_SOURCE_DIR}/tests/scenario ${CMAKE_BINARY_DIR}/tests/scenario)
+add_subdirectory(cli)
+target_link_libraries(mht_sim PRIVATE mht_cli)
+# Closed-loop scenario tests (they run mht_sim and read metrics.json): tests/host_sim/app/.
 add_subdirectory(vision)
 
 # The MuJoCo plant (--plant mujoco), its tests and benchmark: host_sim/mujoco/CMakeLists.txt.

@@ -21,19 +21,15 @@
 //      half the dead-zones parks the follower, once the chassis has stopped turning: both
 //      targets are exactly 0 and the turn-rate integral bleeds, until an error leaves 1.5
 //      times its dead-zone (the range 1.75 times) or the leader moves. The feedback itself has no
-//      dead-zone. So the follower neither creeps on estimate noise nor hunts. (1.5, not
-//      more: 1.5 x 0.02 m is 1.7 deg at 1 m, inside the 2 deg settle band. At 2.5 a robot that
-//      still yawed after parking - MuJoCo's, ramp crests - stayed parked at 2.2 deg, unsettled;
-//      the standing leader's estimate moves ~2 mm, far from waking it.)
+//      dead-zone. So the follower neither creeps on estimate noise nor hunts. (Why 1.5:
+//      firmware/TUNING.md.)
 //   5. Command shaping (command_shaper.hpp): acceleration, harder braking, jerk, and the
 //      speed and turn-rate limits of the posture in use (the turn-rate limit falls as the
 //      wheel separation grows beyond separation_ref: the skid moment grows with it).
 //      Lateral first: while the leader is off the formation line the speed target is held
-//      within max_speed (1 - |e_y| / lateral_first). Braking or backing off and turning
-//      draw on the same wheel torque (hydraulic relief): at the corner the physical robot
-//      turned at 9-11 deg/s instead of 16 while it reversed against a 9 cm range error.
-//      A bearing error grows at v_leader / r (14 deg/s there), a range error the turn
-//      itself shrinks, so the turn goes first (corner seed 4: 6.65 -> 5.2 deg).
+//      within max_speed (1 - |e_y| / lateral_first): braking and turning draw on the same
+//      wheel torque, and a bearing error grows faster than the range error the turn itself
+//      shrinks, so the turn goes first (the measurements: firmware/TUNING.md).
 //   6. Turn-rate servo: skid makes the chassis turn at only a fraction of the kinematic rate
 //      (0.65 on the robot, 0.2 in LMS; more with wider wheel separation). The wheel command is
 //        omega_cmd = omega_d (1 + k_skid s) + turn_kp e + turn_ki Int(w e),
@@ -44,7 +40,7 @@
 
 #include <cstdint>
 
-#include "firmware/app/modes.hpp"
+#include "firmware/core/modes.hpp"
 #include "firmware/control/command_shaper.hpp"
 #include "firmware/control/leader_estimator.hpp"
 #include "firmware/control/pid_terms.hpp"
@@ -238,9 +234,13 @@ EnhancedFollowerOutput<T> EnhancedFollower<T>::step(const EnhancedFollowerParams
     } else if (p.lateral_first > zero<T>()) {
         // Lateral first (5.). Both operands bounded (|e_y| <= 1 m here, the scale >= 1 cm):
         // the quotient stays well inside Q16.
+        // Far away |e_y| is mostly bearing noise times the range: judged at the estimator's
+        // noise scale, as the gate is (a 20 m leader held the speed target at 0).
         const T scale = max_of(p.lateral_first, num<T>(0.01));
-        const T share = clamp(num<T>(1.0) - min_of(abs_of(out.e_y), num<T>(1.0)) / scale,
-                              zero<T>(), num<T>(1.0));
+        const T lateral = estimator_.initialized()
+                              ? abs_of(out.e_y) / LeaderEstimator<T>::noise_scale(estimator_.state().x)
+                              : abs_of(out.e_y);
+        const T share = clamp(num<T>(1.0) - min_of(lateral, num<T>(1.0)) / scale, zero<T>(), num<T>(1.0));
         const T room = abs_of(p.max_speed) * share;
         if (abs_of(v_target) > room) {
             v_target = clamp_abs(v_target, room);

@@ -39,13 +39,13 @@
 // - Q16 precision: integrals and the derivative state are held in Q32.32, so neither loses
 //   small steps nor accumulates rounding. What remains is e_x, e_y's rounding (sin/cos times
 //   the ranges: ~4 LSB at 5 m), which K_P and, through the derivative, ~2 K_D / (tau + dt)
-//   pass to the output. Measured against an exact model: tests/reference/
+//   pass to the output. Measured against an exact model: tests/firmware/reference/
 //   leader_follower_reference_test.cpp.
 #pragma once
 
 #include <cstdint>
 
-#include "firmware/app/modes.hpp"
+#include "firmware/core/modes.hpp"
 #include "firmware/control/filtered_derivative.hpp"
 #include "firmware/control/pid_terms.hpp"
 #include "firmware/math/q16.hpp"
@@ -71,19 +71,20 @@ constexpr Q16 products_difference(Q16 a, Q16 b, Q16 c, Q16 d) {
     return Q16::from_wide((wide + (int64_t{1} << (Q16::kFracBits - 1))) >> Q16::kFracBits);
 }
 
-// Plain aggregate, embedded in the firmware's parameter set. The gains and the range dead-zone
-// were calibrated on the host plant's `physical` calibration, as the paper calibrated them on
-// the robot, and are used unchanged on `lms` (how: host_sim/README.md, "Gains").
+// Plain aggregate, embedded in the firmware's parameter set. The four gains were fitted once,
+// jointly with the hydraulic twin's plant parameters, to the paper's robot and LMS figures
+// (tools/calibrate-twin; host_sim/README.md, "The hydraulic twin"), and serve both
+// calibrations, as the paper's robot gains served its simulation.
 template <class T>
 struct LeaderFollowerParams {
-    T kp_x = num<T>(1.0);   // K_Px, (m/s)/m
-    T ki_x = num<T>(0.0);   // K_Ix, (m/s)/(m s)
+    T kp_x = num<T>(0.989);     // K_Px, (m/s)/m
+    T ki_x = num<T>(0.001357);  // K_Ix, (m/s)/(m s)
     T kd_x = num<T>(0.0);   // K_Dx, (m/s)/(m/s)
-    T kp_y = num<T>(2.0);   // K_Py, (rad/s)/m
-    T ki_y = num<T>(0.3);   // K_Iy, (rad/s)/(m s)
+    T kp_y = num<T>(0.2062);    // K_Py, (rad/s)/m
+    T ki_y = num<T>(0.0008623); // K_Iy, (rad/s)/(m s)
     T kd_y = num<T>(0.0);   // K_Dy, (rad/s)/(m/s)
-    T dead_zone_x = num<T>(0.03);   // m
-    T dead_zone_y = num<T>(0.035);  // m (2 deg at 1 m)
+    T dead_zone_x = num<T>(0.03075);  // m
+    T dead_zone_y = num<T>(0.03233);  // m (2 deg at 1 m)
     T max_speed = num<T>(kPhysicalEnvelope.max_speed_mps);           // m/s
     T max_turn_rate = num<T>(kPhysicalEnvelope.max_turn_rate_radps);  // rad/s
     T derivative_tau = num<T>(0.05);  // s, low-pass on de/dt

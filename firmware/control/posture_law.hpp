@@ -1,5 +1,5 @@
 // The posture law: velocity-based inverse kinematics after the Hylos algorithm (paper Sec. III,
-// DESIGN.md Sec. 5). Posture p = (pitch, roll, height, wheel positions).
+// README.md). Posture p = (pitch, roll, height, wheel positions).
 //
 // 1. Posture error -> desired chassis motion, each a proportional law:
 //      height rate h_dot = k_h e_h,  pitch rate = k_pitch e_pitch,  roll rate = k_roll e_roll.
@@ -23,8 +23,8 @@
 
 #include <cstdint>
 
-#include "firmware/app/modes.hpp"
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/modes.hpp"
+#include "firmware/core/step_io.hpp"
 #include "firmware/control/posture_leg_inverse.hpp"
 #include "firmware/estimation/posture_estimate.hpp"
 #include "firmware/math/q16.hpp"

@@ -1,6 +1,6 @@
 // Fixed-point elementary functions on Q16.16, written for the Cortex-M4: no 64-bit division,
 // no table over 2 KiB, clamped domains. Accuracy against double (measured by
-// tests/unit/fixed_math_{sincos,atan2,sqrt,acos,reciprocal}_test.cpp): sin/cos/atan2 <= 2 LSB,
+// tests/firmware/math/fixed_math_{sincos,atan2,sqrt,acos,reciprocal}_test.cpp): sin/cos/atan2 <= 2 LSB,
 // sqrt <= 1 LSB, acos <= 4 LSB.
 #pragma once
 

@@ -1,5 +1,5 @@
 # The MuJoCo plant ("--plant mujoco"): MJCF generator, MujocoPlant, error handling, its tests
-# (tests/mujoco/) and the real-time-factor benchmark. Debian's libmujoco-dev 2.2.2; its CMake
+# (tests/host_sim/mujoco/) and the real-time-factor benchmark. Debian's libmujoco-dev 2.2.2; its CMake
 # config also needs libqhull-dev (an include path it exports) and OpenGL (find_dependency).
 find_package(mujoco 2.2 QUIET)
 if(NOT mujoco_FOUND)
@@ -15,7 +15,8 @@ add_library(mht_mujoco STATIC
     mujoco_calibration.cpp
     mujoco_drive_fit.cpp
     mjcf_model.cpp
-    mujoco_plant.cpp)
+    mujoco_plant.cpp
+    mujoco_ground_truth.cpp)
 target_include_directories(mht_mujoco PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mht_mujoco PUBLIC mht_sim_core mujoco::mujoco PRIVATE mht_host_warnings)
 
@@ -26,12 +27,12 @@ target_link_libraries(mht_mujoco_rtf PRIVATE mht_mujoco mht_host_warnings)
 # Tests.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-file(GLOB mujoco_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/mujoco/*_test.cpp)
+file(GLOB mujoco_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/host_sim/mujoco/*_test.cpp)
 foreach(src ${mujoco_tests})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE mht_mujoco GTest::gtest_main mht_host_warnings)
-    # The closed-loop tests run the real mht_sim (tests/scenario/scenario_support.hpp).
+    # The closed-loop tests run the real mht_sim (tests/host_sim/app/scenario_support.hpp).
     target_compile_definitions(${name} PRIVATE MHT_SCENARIO_OUT="${CMAKE_CURRENT_BINARY_DIR}/out"
                                                MHT_SIM_PATH="$<TARGET_FILE:mht_sim>")
     add_dependencies(${name} mht_sim)

@@ -18,7 +18,7 @@ const char* const kWheelNames[kLegCount] = {"FL_wheel", "FR_wheel", "RL_wheel", 
 
 MujocoPlant::MujocoPlant(const MujocoCalibration& calibration, const RobotGeometry& geometry,
                          mht::sim::TerrainProfile terrain, const PostureSpec& initial_posture)
-    : calibration_(calibration), geometry_(geometry) {
+    : calibration_(calibration), geometry_(geometry), terrain_(terrain) {
     install_mujoco_error_handlers();
     MjcfSpec spec;
     spec.geometry = geometry_;
@@ -75,6 +75,7 @@ MujocoPlant::MujocoPlant(const MujocoCalibration& calibration, const RobotGeomet
     d->qpos[free_adr + 6] = -std::sin(hp) * std::sin(hr);
     const int settle_steps = static_cast<int>(std::lround(calibration_.settle_s / calibration_.timestep_s));
     for (int i = 0; i < settle_steps; ++i) step_once(calibration_.timestep_s);
+    sample_slip();
     d->time = 0.0;
     refresh_state(0.0);
     state_.accel_mps2 = 0.0;
@@ -125,7 +126,10 @@ void MujocoPlant::advance(double dt_s) {
     const double nominal = calibration_.timestep_s;
     const int steps = std::max(1, static_cast<int>(std::ceil(dt_s / nominal - 1e-9)));
     const double h = dt_s / steps;
-    for (int i = 0; i < steps; ++i) step_once(h);
+    for (int i = 0; i < steps; ++i) {
+        step_once(h);
+        sample_slip();
+    }
     refresh_state(dt_s);
 }
 

@@ -7,7 +7,7 @@
 //   lms       the paper's LMS Virtual.Lab model: 1.40 m/s, 22 deg/s, high skid resistance
 // The wheel motors' no-load rate and stall torque are not in the file: derive_drive_limits()
 // solves them from the open-loop targets with the model's own steady-state equations, so the
-// targets hold by construction (tests/unit/plant_calibration_test.cpp checks by simulation).
+// targets hold by construction (tests/host_sim/plant/plant_calibration_test.cpp checks by simulation).
 #pragma once
 
 #include <cmath>

@@ -43,6 +43,7 @@ SimSession::SimSession(SimConfig config)
 }
 
 double SimSession::session_time_s() const { return static_cast<double>(tick_) * kControlPeriodS; }
+double SimSession::total_time_s() const { return static_cast<double>(total_ticks_) * kControlPeriodS; }
 
 uint32_t SimSession::now_us() const {
     // Wraps modulo 2^32 like a board's timer.
@@ -134,8 +135,10 @@ void SimSession::fill_inputs(StepInputs<Q16>& in) {
     // setpoints and a heartbeat all along.
     OperatorCommands<Q16>& c = in.command;
     c.mode_request = ModeRequest::None;
-    if (tick_ == 1) c.mode_request = ModeRequest::Posture;
-    if (tick_ == std::max<int64_t>(follow_tick_, 2)) c.mode_request = ModeRequest::Follow;
+    // POSTURE once the parameter writes (one per tick from tick 1) are out.
+    const int64_t posture_tick = 1 + static_cast<int64_t>(config_.param_writes.size());
+    if (tick_ == posture_tick) c.mode_request = ModeRequest::Posture;
+    if (tick_ == std::max<int64_t>(follow_tick_, posture_tick + 1)) c.mode_request = ModeRequest::Follow;
     c.estop = false;
     c.range_d = q(s.range_d_m);
     c.bearing_d = q(s.bearing_d_rad);
@@ -178,9 +181,10 @@ void SimSession::take_outputs(const StepOutputs<Q16>& out, int firmware_bus_off_
     r.omega_cmd_dps = tel.omega_cmd.to_double() * kRadToDeg;
     r.v_mps = p.v_mps;
     r.omega_dps = p.omega_radps * kRadToDeg;
-    r.pitch_deg = p.attitude.pitch_rad * kRadToDeg;
-    r.roll_deg = p.attitude.roll_rad * kRadToDeg;
-    r.height_m = plant_->posture_height_m();
+    const GroundTruth truth = plant_->ground_truth();
+    r.pitch_deg = truth.pitch_rad * kRadToDeg;
+    r.roll_deg = truth.roll_rad * kRadToDeg;
+    r.height_m = truth.height_m;
     r.wheel_separation_m = plant_->wheel_separation_m();
     r.pitch_cmd_deg = s.posture.pitch_rad * kRadToDeg;
     r.roll_cmd_deg = s.posture.roll_rad * kRadToDeg;
@@ -200,7 +204,16 @@ void SimSession::take_outputs(const StepOutputs<Q16>& out, int firmware_bus_off_
         r.joint_rate[j] = p.qdot[j];
         r.joint_voltage[j] = volts[j];
     }
+    for (size_t i = 0; i < static_cast<size_t>(kLegCount); ++i) {
+        const WheelTruth& w = truth.wheels[i];
+        r.slip_long_mps[i] = w.slip_long_mps;
+        r.slip_lat_mps[i] = w.slip_lat_mps;
+        r.contact_x_m[i] = w.contact_world.x;
+        r.contact_y_m[i] = w.contact_world.y;
+        r.contact_z_m[i] = w.contact_world.z;
+    }
     rows_.push_back(r);
+    if (row_hook_) row_hook_(rows_.back());
 }
 
 }  // namespace mht::sim

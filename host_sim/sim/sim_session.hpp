@@ -11,7 +11,7 @@
 #include <memory>
 #include <vector>
 
-#include "firmware/app/step_io.hpp"
+#include "firmware/core/step_io.hpp"
 #include "firmware/math/q16.hpp"
 #include "host_sim/faults/fault_plan.hpp"
 #include "host_sim/faults/leader_fault_filter.hpp"
@@ -22,6 +22,7 @@
 #include "host_sim/sensors/joint_encoders.hpp"
 #include "host_sim/sensors/leader_camera.hpp"
 #include "host_sim/sensors/leader_sensor.hpp"
+#include "host_sim/sim/param_overrides.hpp"
 #include "host_sim/sim/sample_row.hpp"
 
 namespace mht::sim {
@@ -42,6 +43,9 @@ struct SimConfig {
     ControllerKind controller = ControllerKind::Paper;  // --controller, sent with the setpoints
     LeaderSensorFactory make_leader_sensor = nullptr;  // --sensor; empty = the noise model
     std::vector<FaultSpec> faults{};  // --fault (host_sim/faults/)
+    // Firmware parameters the operator writes first (param_overrides.hpp): the calibration's
+    // controller conditions, then --params. POSTURE is requested once they are sent.
+    ParamWrites param_writes{};
 };
 
 class SimSession {
@@ -52,11 +56,16 @@ public:
     uint32_t now_us() const;
     void advance_tick();  // one control period of plant time
     bool running() const { return tick_ < total_ticks_; }
+    // Ends the run after the tick in progress (SIGINT): the rows so far are the run's.
+    void stop() { total_ticks_ = tick_; }
+    double total_time_s() const;  // set-up + manoeuvre, s (what stop() has not shortened)
     void fill_inputs(StepInputs<Q16>& in);
     // firmware_bus_off_count: FirmwareStatus.bus_off_count as the plant's node last read it.
     void take_outputs(const StepOutputs<Q16>& out, int firmware_bus_off_count = 0);
 
     // --- results ---
+    // Called with each sample as it is recorded (the program streams it to --out).
+    void set_row_hook(std::function<void(const SampleRow&)> hook) { row_hook_ = std::move(hook); }
     const std::vector<SampleRow>& rows() const { return rows_; }
     const SimConfig& config() const { return config_; }
     const Plant& plant() const { return *plant_; }
@@ -87,6 +96,7 @@ private:
     int64_t total_ticks_ = 0;
     int64_t follow_tick_ = 0;
     std::vector<SampleRow> rows_;
+    std::function<void(const SampleRow&)> row_hook_;
     // What this tick's inputs held, for the record.
     double meas_range_ = 0.0, meas_bearing_ = 0.0, meas_age_ = 0.0;
     bool meas_present_ = false;

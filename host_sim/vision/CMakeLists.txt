@@ -1,5 +1,5 @@
 # Vision leader tracker (issue 10): the tracker library, the synthetic camera, calibration
-# fitting, the CLIs mht_tracker and mht_synth_camera, a benchmark, and the tests in tests/vision.
+# fitting, the CLIs mht_tracker and mht_synth_camera, a benchmark, and the tests in tests/host_sim/vision.
 #
 # Debian's minimal OpenCV 4.6 module packages (libopencv-{core,imgproc,video,imgcodecs,
 # videoio}-dev) ship no CMake config or pkg-config file (those come with the large
@@ -47,6 +47,7 @@ add_library(mht_vision STATIC
     leader_geometry.cpp
     leader_pipeline.cpp
     pan_tilt.cpp
+    pan_tilt_search.cpp
     frame_source.cpp
     measurement_sink.cpp
     can_measurement_sink.cpp
@@ -61,7 +62,7 @@ add_library(mht_vision STATIC
 target_include_directories(mht_vision PUBLIC ${MHT_ROOT})
 target_link_libraries(mht_vision
     PUBLIC mht_opencv nlohmann_json::nlohmann_json mht_firmware mht_can_host
-    PRIVATE CLI11::CLI11 mht_vision_warnings)
+    PRIVATE mht_cli mht_vision_warnings)
 
 add_executable(mht_tracker mht_tracker_main.cpp)
 target_link_libraries(mht_tracker PRIVATE mht_vision mht_vision_warnings)
@@ -87,15 +88,15 @@ find_package(benchmark REQUIRED)
 add_executable(mht_tracker_bench tracker_bench.cpp)
 target_link_libraries(mht_tracker_bench PRIVATE mht_vision benchmark::benchmark mht_vision_warnings)
 
-# Tests live in tests/vision (one gtest executable per *_test.cpp, like tests/unit).
+# Tests live in tests/host_sim/vision (one gtest executable per *_test.cpp, like tests/firmware/<folder>).
 find_package(GTest REQUIRED)
 include(GoogleTest)
-add_library(mht_vision_test_support STATIC ${MHT_ROOT}/tests/vision/vision_test_support.cpp)
+add_library(mht_vision_test_support STATIC ${MHT_ROOT}/tests/host_sim/vision/vision_test_support.cpp)
 target_link_libraries(mht_vision_test_support PUBLIC mht_vision PRIVATE mht_vision_warnings)
-file(GLOB MHT_VISION_TESTS CONFIGURE_DEPENDS ${MHT_ROOT}/tests/vision/*_test.cpp)
+file(GLOB MHT_VISION_TESTS CONFIGURE_DEPENDS ${MHT_ROOT}/tests/host_sim/vision/*_test.cpp)
 foreach(src ${MHT_VISION_TESTS})
     get_filename_component(stem ${src} NAME_WE)
-    # vision_<stem>: no clash with the globbed tests/unit targets.
+    # vision_<stem>: no clash with the tests/firmware and tests/host_sim targets.
     if(stem MATCHES "^vision_")
         set(name ${stem})
     else()
@@ -111,7 +112,7 @@ endforeach()
 # The real programs end to end: synthetic sequence -> mht_tracker -> CSV, and exit status 2
 # with a message for malformed input.
 add_test(NAME vision_cli_end_to_end
-         COMMAND bash ${MHT_ROOT}/tests/vision/cli_end_to_end.sh
+         COMMAND bash ${MHT_ROOT}/tests/host_sim/vision/cli_end_to_end.sh
                  $<TARGET_FILE:mht_synth_camera> $<TARGET_FILE:mht_tracker>)
 set_tests_properties(vision_cli_end_to_end PROPERTIES LABELS vision TIMEOUT 120)
 
@@ -120,7 +121,7 @@ set_tests_properties(vision_cli_end_to_end PROPERTIES LABELS vision TIMEOUT 120)
 # the guest).
 if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
     add_test(NAME vision_can_vm
-             COMMAND bash ${MHT_ROOT}/tests/vision/vision_can_vm.sh
+             COMMAND bash ${MHT_ROOT}/tests/host_sim/vision/vision_can_vm.sh
                      $<TARGET_FILE:mht_synth_camera> $<TARGET_FILE:mht_tracker>)
     set_tests_properties(vision_can_vm PROPERTIES LABELS "vision;vm" TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
