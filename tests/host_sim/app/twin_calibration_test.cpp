@@ -4,8 +4,8 @@
 //   physical (the robot, Figs. 9, 11, 12): quarter circle 0.42 m +-15%, 22 deg +-20%, back at
 //     the setpoint 10 s +-30% after the leader stops; ramp: range reached after 9 s +-15%,
 //     max pitch error 3 deg +-30%
-//   lms (the LMS simulation, Fig. 8): quarter circle 0.46 m +-15% (37 deg +-20% and 19 s +-30%
-//     are not met: see the lms test)
+//   lms (the LMS simulation, Fig. 8): quarter circle 0.46 m +-15%, 37 deg +-20%, back at the
+//     setpoint 19 s +-30% after the leader stops
 //   and the shape: the range error is at its largest when the leader stops (0.42 / 0.46 m)
 #include <gtest/gtest.h>
 
@@ -76,24 +76,20 @@ TEST(TwinCalibration, PhysicalRampIsThePapersRobot) {
     expect_band(ms, "max_pitch_error_deg", 3.0, 0.30, "ramp/physical");
 }
 
-// The LMS run's range error is in its band. Its bearing lag and settle time are not (median
-// 28.3 deg against 37 +-20%, 13.6 s against 19 +-30%, host_sim/plant/calibrations/
-// FIT_REPORT.md): within the bounds of the lms file the fit found no plant that turns that much
-// worse while the braked robot still holds on the 10 deg ramp (the tread's static share sits
-// at its lower bound). Those two are printed, not asserted; what is asserted of them is the
-// paper's own comparison: the high-skid model lags more in bearing and settles later than the
-// robot, with the same gains.
+// The LMS run (no dead-zones, the model's 1.4 m/s and 22 deg/s, the set-up's 3 deg turn), and
+// the paper's own comparison: with the same gains the high-skid model lags more in bearing and
+// settles later than the robot. The twin's bearing lag per metre of range lag is ~57 deg/m
+// whatever the plant parameter (the paper's LMS run: 80), so range and bearing can both be in
+// band only near the range band's top and the bearing band's bottom (FIT_REPORT.md).
 TEST(TwinCalibration, LmsQuarterCircleIsThePapersSimulation) {
     const std::vector<json> ms = runs("quarter_circle", "lms");
     expect_band(ms, "max_range_error_m", 0.46, 0.15, "quarter_circle/lms");
     expect_band(ms, "range_error_at_leader_stop_m", 0.46, 0.15, "quarter_circle/lms");
+    expect_band(ms, "max_bearing_error_deg", 37.0, 0.20, "quarter_circle/lms");
+    expect_band(ms, "settle_time_s", 19.0, 0.30, "quarter_circle/lms");
     const std::vector<json> phys = runs("quarter_circle", "physical", "_vs_lms");
     for (size_t i = 0; i < ms.size(); ++i) {
         const json& m = ms[i];
-        std::printf("quarter_circle/lms seed %zu: max bearing error %.1f deg (paper 37 +-20%%), settle %s s (paper 19 "
-                    "+-30%%); physical %.1f deg, %s s\n",
-                    i + 1, m["max_bearing_error_deg"].get<double>(), m["settle_time_s"].dump().c_str(),
-                    phys[i]["max_bearing_error_deg"].get<double>(), phys[i]["settle_time_s"].dump().c_str());
         ASSERT_FALSE(m["settle_time_s"].is_null());
         EXPECT_GT(m["max_bearing_error_deg"].get<double>(), 1.1 * phys[i]["max_bearing_error_deg"].get<double>());
         EXPECT_GT(m["settle_time_s"].get<double>(), phys[i]["settle_time_s"].get<double>());
