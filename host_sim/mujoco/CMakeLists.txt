@@ -14,6 +14,7 @@ add_library(mht_mujoco STATIC
     hydraulic_joint.cpp
     mujoco_calibration.cpp
     mujoco_drive_fit.cpp
+    tyre_contact.cpp
     mjcf_model.cpp
     mujoco_plant.cpp
     mujoco_ground_truth.cpp)

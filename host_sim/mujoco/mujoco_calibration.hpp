@@ -57,6 +57,9 @@ struct ContactParams {
     double solref_timeconst_s = 0.01;
     double solref_dampratio = 1.0;
     double solimp[3] = {0.95, 0.99, 0.001};
+    // The wheels' lateral friction follows the kinematic plant's skid law, mu_turn S(v_lat /
+    // v_turn), instead of Coulomb at slide_friction (tyre_contact.hpp says why).
+    bool slip_dependent_lateral = true;
 };
 
 struct MujocoCalibration {

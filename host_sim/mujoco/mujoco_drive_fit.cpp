@@ -27,7 +27,7 @@ std::string fit_key(const MujocoCalibration& c, const RobotGeometry& g) {
                              c.contact.solimp[1], c.contact.solimp[2], c.timestep_s};
     for (const auto& e : c.base.entries) v.push_back(e.value);  // the legs, valves, limits of the file
     std::string key = std::to_string(static_cast<int>(c.contact.tyre)) + " " + std::to_string(c.contact.condim) + " " +
-                      std::to_string(c.contact.noslip_iterations);
+                      std::to_string(c.contact.noslip_iterations) + " " + std::to_string(c.contact.slip_dependent_lateral);
     char b[32];
     for (double x : v) {
         std::snprintf(b, sizeof b, " %.17g", x);

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "host_sim/mujoco/mjcf_model.hpp"
+#include "host_sim/mujoco/tyre_contact.hpp"
 #include "host_sim/plant/leg_kinematics.hpp"
 
 namespace mht::mujoco {
@@ -104,7 +105,20 @@ void MujocoPlant::step_once(double h) {
                                      hip ? base.leg.hip_max_rad : base.leg.knee_max_rad);
     }
     try {
-        mj_step(m, d);
+        if (calibration_.contact.slip_dependent_lateral) {
+            // Collision, then the wheels' contacts rewritten to the tyre law (tyre_contact.hpp),
+            // then the constraint rows rebuilt from them, as mj_fwdPosition/mj_fwdVelocity would.
+            mj_step1(m, d);
+            const auto& g = base.ground;
+            if (apply_tyre_law(m, d, wheel_body_, {g.mu_long, g.mu_turn, g.turn_slide_scale_mps}) > 0) {
+                mj_makeConstraint(m, d);
+                mj_projectConstraint(m, d);
+                mj_referenceConstraint(m, d);
+            }
+            mj_step2(m, d);
+        } else {
+            mj_step(m, d);
+        }
         check_step_warnings(d, warnings_, d->time);
     } catch (...) {
         failed_ = true;

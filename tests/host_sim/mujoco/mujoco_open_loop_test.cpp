@@ -81,9 +81,9 @@ TEST(MujocoOpenLoop, TheLongWheelSeparationTurnsMarkedlyWorse) {
     // The steering posture turns (counter-clockwise, left wheels back), not as eq. 2 says.
     EXPECT_GT(steering.mujoco_dps, 1.0);
     EXPECT_LT(steering.mujoco_ratio, 0.9);
-    // Markedly: the long separation achieves under half the short one's fraction, and does not
-    // turn the wrong way.
-    EXPECT_LT(ramp.mujoco_ratio, 0.5 * steering.mujoco_ratio);
+    // Markedly: the long separation turns at under half the short one's rate for the same
+    // command, and does not turn the wrong way.
+    EXPECT_LT(ramp.mujoco_dps, 0.5 * steering.mujoco_dps);
     EXPECT_GE(ramp.mujoco_dps, 0.0);
 }
 

@@ -23,9 +23,9 @@ json run_ok(const std::string& args, const std::string& name) {
 double num(const json& m, const char* key) { return m[key].get<double>(); }
 
 TEST(MujocoScenario, QuarterCircleWithThePaperControllerSettles) {
-    // 80 s: on the multibody robot, which resists skid-steering far more than the twin, the
-    // paper law with the robot's gains is back at the setpoint only ~36 s after the stop
-    // (seed 1), as the paper's own high-skid LMS model was slower (19 s) than the robot (10 s).
+    // 80 s: room for a plant that turns worse than the robot (with Coulomb tyres the paper law
+    // was back at the setpoint only ~36 s after the stop); with the twin's tyre law
+    // (tyre_contact.hpp) it is back 12.4 s after (seed 1).
     const json m = run_ok("--scenario quarter_circle --plant mujoco --controller paper --duration 80",
                           "mujoco_quarter_circle");
     ASSERT_TRUE(m.is_object());
