@@ -65,7 +65,7 @@ struct EnhancedFollowerParams {
     T skid_per_separation = num<T>(1.0);  // k_skid, 1/m
     T separation_ref = num<T>(0.6);    // m, wider than this lowers the turn-rate limit
     T turn_kp = num<T>(1.0);           // 1
-    T turn_ki = num<T>(6.0);           // 1/s
+    T turn_ki = num<T>(2.0);           // 1/s (6 steered on camera noise: firmware/TUNING.md)
     T turn_cmd_max = num<T>(1.0);      // rad/s, the servo's output limit
     T turn_servo_full = num<T>(0.05);  // rad/s: the integral's growth fades in over |omega_d| in [0, this]
     T turn_servo_band = num<T>(0.01);  // rad/s: rate errors inside this band are not servoed
@@ -124,6 +124,10 @@ private:
     // rad/s (0.4 deg/s): below it the chassis counts as not turning; the gyro's noise and
     // bias (3 and 2 mrad/s sigma) sit inside it.
     static constexpr double kRestTurnRate = 0.007;
+    // s: the rest test reads the gyro low-passed over this, so one quiet sample of a chassis
+    // still coasting round does not park it (corner/physical seed 5 parked at 0.7 deg/s true,
+    // coasted 0.5 deg on, and the estimate's noise then woke it).
+    static constexpr double kRestFilterTau = 0.2;
 
     LeaderEstimator<T> estimator_{};
     CommandShaper<T> speed_{};
@@ -132,6 +136,7 @@ private:
     bool moving_ = true;  // until seen standing: the first frames already feed forward
     bool parked_ = false;
     T still_for_{};
+    T rest_gyro_{};  // rad/s, the gyro low-passed over kRestFilterTau
 };
 
 template <class T>
@@ -152,6 +157,8 @@ template <class T>
 EnhancedFollowerOutput<T> EnhancedFollower<T>::step(const EnhancedFollowerParams<T>& p,
                                                     const EnhancedFollowerInput<T>& in) {
     EnhancedFollowerOutput<T> out{};
+    rest_gyro_ = rest_gyro_ + (in.gyro_z - rest_gyro_) *
+                                  clamp(in.dt / num<T>(kRestFilterTau), zero<T>(), num<T>(1.0));
     const EgoMotion<T> ego{in.v_odometry, in.gyro_z};
     estimator_.predict(ego, in.dt);
     if (in.new_frame) {
@@ -200,7 +207,7 @@ EnhancedFollowerOutput<T> EnhancedFollower<T>::step(const EnhancedFollowerParams
             // 0.75 deg, most of the way to waking).
             const T half = num<T>(0.5);
             parked_ = ax <= half * dz_x && ay <= half * dz_y &&
-                      abs_of(in.gyro_z) <= num<T>(kRestTurnRate);
+                      abs_of(rest_gyro_) <= num<T>(kRestTurnRate);
         }
         if (ax <= dz_x && ay <= dz_y) out.limit_flags |= kLimitDeadZone;
 

@@ -289,7 +289,7 @@ inline constexpr ParamField<T> kParamFields[] = {
     {param_id::enh_turn_kp, "enh.turn_kp", [](Params<T>& p) -> T& { return p.enh.turn_kp; },
      num<T>(1.0), num<T>(0.0), num<T>(20.0), "1"},
     {param_id::enh_turn_ki, "enh.turn_ki", [](Params<T>& p) -> T& { return p.enh.turn_ki; },
-     num<T>(6.0), num<T>(0.0), num<T>(100.0), "1/s"},
+     num<T>(2.0), num<T>(0.0), num<T>(100.0), "1/s"},
     {param_id::enh_turn_cmd_max, "enh.turn_cmd_max", [](Params<T>& p) -> T& { return p.enh.turn_cmd_max; },
      num<T>(1.0), num<T>(0.0), num<T>(5.0), "rad/s"},
     {param_id::enh_integral_bleed_tau, "enh.integral_bleed_tau", [](Params<T>& p) -> T& { return p.enh.integral_bleed_tau; },

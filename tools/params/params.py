@@ -102,7 +102,7 @@ GROUPS = [
         (76, "enh.skid_per_separation", "enh.skid_per_separation", "1.0", "0.0", "10.0", "1/m", "k_skid: turn-rate limit loss per metre of extra separation"),
         (77, "enh.separation_ref", "enh.separation_ref", "0.6", "0.0", "3.0", "m", "wider wheel separation lowers the turn-rate limit"),
         (78, "enh.turn_kp", "enh.turn_kp", "1.0", "0.0", "20.0", "1", "turn-rate servo proportional gain"),
-        (79, "enh.turn_ki", "enh.turn_ki", "6.0", "0.0", "100.0", "1/s", "turn-rate servo integral gain"),
+        (79, "enh.turn_ki", "enh.turn_ki", "2.0", "0.0", "100.0", "1/s", "turn-rate servo integral gain"),
         (80, "enh.turn_cmd_max", "enh.turn_cmd_max", "1.0", "0.0", "5.0", "rad/s", "turn-rate servo output limit"),
         (93, "enh.turn_servo_full", "enh.turn_servo_full", "0.05", "0.0", "1.0", "rad/s", "the servo integral fades in over |omega_d| in [0, this]"),
         (106, "enh.turn_servo_band", "enh.turn_servo_band", "0.01", "0.0", "1.0", "rad/s", "turn-rate errors inside this band are not servoed"),

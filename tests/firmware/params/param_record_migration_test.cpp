@@ -77,6 +77,7 @@ Params<Q16> saved_by_format_1() {
     p.pid.hip.kp = Q16::from_double(7.25);
     p.timeout.command = Q16::from_double(0.75);
     p.enh.turn_servo_band = Q16::from_double(0.02);
+    p.enh.turn_ki = Q16::from_double(6.0);
     p.geometry.wheel_radius = Q16::from_double(0.11);
     p.gate.bearing_tol = Q16::from_double(0.3);
     return p;

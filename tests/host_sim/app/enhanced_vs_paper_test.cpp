@@ -17,7 +17,6 @@
 //   - standstill (flat ground): from 2 s after settling (counted from 3 s after the leader's
 //     stop at the earliest, the settle bound) to the end, the RMS of the wheel-rate commands
 //     the follower makes (eqs. 9-10 of the v_cmd, omega_cmd columns) <= 0.01 rad/s.
-//   - kKnownMisses lists the cells the follower misses on the hydraulic twin (printed).
 // Each figure is printed, paper next to enhanced.
 #include <gtest/gtest.h>
 
@@ -121,42 +120,9 @@ void print_pair(const std::string& scenario, const std::string& calibration, int
                 show(p.enhanced["reach_time_s"]).c_str(), p.standstill_rms);
 }
 
-// Cells of this test the enhanced follower misses on the hydraulic twin, each named with its
-// figure and why (issue 14 item 7 asks the follower to keep meeting this test on the twin: not
-// done for these; their retuning is issue 20's). A listed check is printed, not asserted; an
-// unlisted one is asserted. Delete a line when the follower meets it again.
-struct KnownMiss {
-    const char* scenario;
-    const char* calibration;
-    int seed;
-    const char* check;
-    const char* why;
-};
-constexpr KnownMiss kKnownMisses[] = {
-    {"linear", "physical", 4, "bearing",
-     "1.29 deg against 1.2: the follower steers on the camera's 0.5 deg noise on a straight line"},
-    {"corner", "physical", 5, "standstill",
-     "0.075 rad/s: parked, the twin yaws 0.4 deg in 10 s (its closed wheel valves leak under the "
-     "tread's preload) and the follower wakes once to correct it"},
-};
-
-const KnownMiss* known_miss(const std::string& scenario, const std::string& calibration, int seed,
-                            const char* check) {
-    for (const KnownMiss& k : kKnownMisses)
-        if (scenario == k.scenario && calibration == k.calibration && (k.seed == 0 || k.seed == seed) &&
-            std::string(check) == k.check)
-            return &k;
-    return nullptr;
-}
-
-// Asserts value <= bound unless the cell is a known miss (then prints it).
+// Asserts value <= bound, naming the cell.
 void expect_at_most(double value, double bound, const std::string& scenario, const std::string& calibration,
                     int seed, const char* check) {
-    if (const KnownMiss* k = known_miss(scenario, calibration, seed, check)) {
-        std::printf("KNOWN MISS %s/%s seed %d %s: %.4f against %.4f (%s)\n", scenario.c_str(), calibration.c_str(),
-                    seed, check, value, bound, k->why);
-        return;
-    }
     EXPECT_LE(value, bound) << scenario << "/" << calibration << " seed " << seed << " " << check;
 }
 
