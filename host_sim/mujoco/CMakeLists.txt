@@ -11,7 +11,10 @@ endif()
 add_library(mht_mujoco STATIC
     mujoco_errors.cpp
     mujoco_model.cpp
+    hydraulic_joint.cpp
     mujoco_calibration.cpp
+    mujoco_drive_fit.cpp
+    tyre_contact.cpp
     mjcf_model.cpp
     mujoco_plant.cpp
     mujoco_ground_truth.cpp)
