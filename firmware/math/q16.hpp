@@ -13,6 +13,8 @@
 
 #include <cstdint>
 
+#include "firmware/math/q16_raw_ops.hpp"
+
 namespace mht {
 
 class Q16 {
@@ -52,14 +54,12 @@ public:
         return from_raw(static_cast<int32_t>(wide));
     }
 
-    friend constexpr Q16 operator+(Q16 a, Q16 b) { return from_wide(int64_t{a.raw_} + b.raw_); }
-    friend constexpr Q16 operator-(Q16 a, Q16 b) { return from_wide(int64_t{a.raw_} - b.raw_); }
-    friend constexpr Q16 operator-(Q16 a) { return from_wide(-int64_t{a.raw_}); }
-    // Product rounded to nearest (ties toward +infinity), saturated.
-    friend constexpr Q16 operator*(Q16 a, Q16 b) {
-        const int64_t p = int64_t{a.raw_} * b.raw_;
-        return from_wide((p + (int64_t{1} << (kFracBits - 1))) >> kFracBits);
-    }
+    // Saturating; QADD / QSUB on the Cortex-M4 (q16_raw_ops.hpp).
+    friend constexpr Q16 operator+(Q16 a, Q16 b) { return from_raw(q16_raw::add(a.raw_, b.raw_)); }
+    friend constexpr Q16 operator-(Q16 a, Q16 b) { return from_raw(q16_raw::sub(a.raw_, b.raw_)); }
+    friend constexpr Q16 operator-(Q16 a) { return from_raw(q16_raw::sub(0, a.raw_)); }
+    // Product rounded to nearest (ties toward +infinity), saturated; SMULL + SSAT on the M4.
+    friend constexpr Q16 operator*(Q16 a, Q16 b) { return from_raw(q16_raw::mul(a.raw_, b.raw_)); }
     // Quotient rounded to nearest (ties away from zero), saturated; x/0 gives the rail of x's
     // sign (0/0 gives 0). Two 32-bit divisions and one 64-bit multiply; no 64-bit division.
     friend constexpr Q16 operator/(Q16 a, Q16 b) { return divide(a, b); }

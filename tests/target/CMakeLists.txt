@@ -71,7 +71,7 @@ add_test(NAME qemu_app_loop_idles_without_inputs
 # Math core bit-exact on the Cortex-M4.
 mht_qemu_program(pil_math pil_math_qemu.cpp)
 add_test(NAME pil_math_bit_exact
-         COMMAND ${here}/compare_pil_output.sh 13 ${host_ref_dir}/bin/pil_math_host
+         COMMAND ${here}/compare_pil_output.sh 14 ${host_ref_dir}/bin/pil_math_host
                  $<TARGET_FILE:pil_math>)
 
 # The whole control step bit-exact on the Cortex-M4, over a recorded closed-loop

@@ -18,7 +18,7 @@ struct NamedDigest {
     Digest digest;
 };
 
-constexpr int kMathDigestCount = 13;
+constexpr int kMathDigestCount = 14;
 constexpr uint32_t kRandomPerFunction = 40000;
 constexpr uint32_t kSweepPerFunction = 40000;
 
@@ -97,6 +97,7 @@ inline void compute_math_digests(NamedDigest* out) {
     binary("q16_div", 23, 300 * kOne, [](Q16 a, Q16 b) { return a / b; });
     binary("q16_add", 24, 300 * kOne, [](Q16 a, Q16 b) { return a + b; });
     binary("q16_sub", 25, 300 * kOne, [](Q16 a, Q16 b) { return a - b; });
+    unary("q16_neg", 26, INT32_MIN, INT32_MAX, [](Q16 x) { return -x; });
 }
 
 }  // namespace mht::pil

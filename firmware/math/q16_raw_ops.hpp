@@ -1,0 +1,88 @@
+// The saturating raw arithmetic under Q16: one definition of each operation's result, two
+// implementations of it. On the Cortex-M4 (ARMv7E-M, DSP extension) each compiles to the
+// single saturating instructions: QADD, QSUB, and SMULL + rounding add + SSAT for the
+// product. Everywhere else (host, host-asan, constant evaluation) portable C++ computes the
+// same value; tests/firmware/math/q16_raw_ops_test.cpp pins it, and the PIL math digests
+// compare the two builds bit for bit.
+//
+//   add(a, b) = sat(a + b)            sub(a, b) = sat(a - b)
+//   mul(a, b) = sat(floor((a * b + 2^15) / 2^16))   (round to nearest, ties toward +inf)
+// where sat() clamps to [INT32_MIN, INT32_MAX], evaluated on exact integers.
+//
+// Why inline asm for the product: GCC widens a multiply to 64x64 (UMULL + 2 MLA + fix-ups)
+// when it can prove an operand's sign, and it builds the saturation from 64-bit compares;
+// the asm hands it SMULL's two result words and SSAT's range test instead.
+#pragma once
+
+#include <cstdint>
+
+#if defined(__ARM_ARCH_7EM__) && defined(__ARM_FEATURE_DSP)
+#define MHT_Q16_ARM_DSP 1
+#else
+#define MHT_Q16_ARM_DSP 0
+#endif
+
+namespace mht::q16_raw {
+
+constexpr int32_t saturate(int64_t wide) {
+    return wide > INT32_MAX ? INT32_MAX : (wide < INT32_MIN ? INT32_MIN : static_cast<int32_t>(wide));
+}
+
+constexpr int32_t add_portable(int32_t a, int32_t b) { return saturate(int64_t{a} + b); }
+constexpr int32_t sub_portable(int32_t a, int32_t b) { return saturate(int64_t{a} - b); }
+constexpr int32_t mul_portable(int32_t a, int32_t b) {
+    return saturate((int64_t{a} * b + (int64_t{1} << 15)) >> 16);
+}
+
+#if MHT_Q16_ARM_DSP
+inline int32_t add_dsp(int32_t a, int32_t b) {
+    int32_t r;
+    __asm__("qadd %0, %1, %2" : "=r"(r) : "r"(a), "r"(b));
+    return r;
+}
+inline int32_t sub_dsp(int32_t a, int32_t b) {
+    int32_t r;
+    __asm__("qsub %0, %1, %2" : "=r"(r) : "r"(a), "r"(b));
+    return r;
+}
+// p = a * b + 2^15 (64-bit, cannot overflow: |a * b| <= 2^62); the result fits iff the high
+// word is in [-2^15, 2^15), which SSAT #16 tests in one instruction. Otherwise the rail of
+// the sign: INT32_MAX ^ (hi >> 31).
+inline int32_t mul_dsp(int32_t a, int32_t b) {
+    uint32_t lo;
+    int32_t hi;
+    __asm__("smull %0, %1, %2, %3\n\t"
+            "adds %0, %0, #0x8000\n\t"
+            "adc %1, %1, #0"
+            : "=&r"(lo), "=&r"(hi)
+            : "r"(a), "r"(b)
+            : "cc");
+    int32_t in_range;
+    __asm__("ssat %0, #16, %1" : "=r"(in_range) : "r"(hi));
+    if (__builtin_expect(in_range != hi, 0)) return INT32_MAX ^ (hi >> 31);
+    return static_cast<int32_t>((static_cast<uint32_t>(hi) << 16) | (lo >> 16));
+}
+#endif
+
+constexpr int32_t add(int32_t a, int32_t b) {
+#if MHT_Q16_ARM_DSP
+    if (!__builtin_is_constant_evaluated()) return add_dsp(a, b);
+#endif
+    return add_portable(a, b);
+}
+
+constexpr int32_t sub(int32_t a, int32_t b) {
+#if MHT_Q16_ARM_DSP
+    if (!__builtin_is_constant_evaluated()) return sub_dsp(a, b);
+#endif
+    return sub_portable(a, b);
+}
+
+constexpr int32_t mul(int32_t a, int32_t b) {
+#if MHT_Q16_ARM_DSP
+    if (!__builtin_is_constant_evaluated()) return mul_dsp(a, b);
+#endif
+    return mul_portable(a, b);
+}
+
+}  // namespace mht::q16_raw
