@@ -19,6 +19,7 @@
 #include <cstdint>
 
 #include "firmware/app/mode_machine.hpp"
+#include "firmware/app/stage_probe.hpp"
 #include "firmware/params/param_validation.hpp"
 #include "firmware/params/params.hpp"
 #include "firmware/app/stages/follower.hpp"
@@ -34,7 +35,8 @@
 
 namespace mht {
 
-template <class T>
+// Probe: stage_probe.hpp (the product: NoStageProbe, no code).
+template <class T, class Probe = NoStageProbe>
 class ControlStep {
 public:
     // An invalid set is refused as set_params() would refuse it: the step then runs on
@@ -66,21 +68,21 @@ private:
     JointRatePid<T> pid_{};
 };
 
-template <class T>
-ControlStep<T>::ControlStep(const Params<T>& params)
+template <class T, class Probe>
+ControlStep<T, Probe>::ControlStep(const Params<T>& params)
     : params_(default_params<T>()), init_status_(validate_params(params)) {
     apply(init_status_.ok() ? params : default_params<T>());
 }
 
-template <class T>
-ParamStatus ControlStep<T>::set_params(const Params<T>& params) {
+template <class T, class Probe>
+ParamStatus ControlStep<T, Probe>::set_params(const Params<T>& params) {
     const ParamStatus s = validate_params(params);
     if (s.ok()) apply(params);
     return s;
 }
 
-template <class T>
-void ControlStep<T>::apply(const Params<T>& params) {
+template <class T, class Probe>
+void ControlStep<T, Probe>::apply(const Params<T>& params) {
     params_ = params;
     params_.pid.dt = period_;  // the PID runs once per period, whatever the set said
     params_.lf.dt = period_;   // replaced per frame by the follower
@@ -91,19 +93,22 @@ void ControlStep<T>::apply(const Params<T>& params) {
     timeouts_.stuck = seconds_to_us(params_.stuck.time);
 }
 
-template <class T>
-void ControlStep<T>::stop() {
+template <class T, class Probe>
+void ControlStep<T, Probe>::stop() {
     pid_.reset();
     follower_.stop();
     monitor_.record_stop();
 }
 
-template <class T>
-void ControlStep<T>::run(const StepInputs<T>& in, StepOutputs<T>& out) {
+template <class T, class Probe>
+void ControlStep<T, Probe>::run(const StepInputs<T>& in, StepOutputs<T>& out) {
+    Probe::begin();
     out = StepOutputs<T>{};
     const Mode previous = machine_.mode();
     const InputHealth& health = monitor_.observe(in, params_, timeouts_);
+    Probe::end(StageId::Inputs);
     const StateEstimate<T>& est = estimator_.update(in, health, params_, period_);
+    Probe::end(StageId::Estimator);
     const ModeEvent requested = request_event(in.command.mode_request);
     const bool monitoring = is_active(previous) || requested == ModeEvent::RequestPosture ||
                             requested == ModeEvent::RequestFollow;
@@ -117,16 +122,21 @@ void ControlStep<T>::run(const StepInputs<T>& in, StepOutputs<T>& out) {
     out.status.fault = machine_.fault();
     if (!is_active(mode) || health.bus_hold) {
         stop();
+        Probe::end(StageId::Inputs);
         return;
     }
+    Probe::end(StageId::Inputs);
 
     const PostureSetpoint<T> setpoint = clamp_posture_setpoint(in.command.posture, params_.posture_limits);
     uint32_t flags = follower_.update(mode, previous, in, leader_, est, setpoint, params_, timeouts_.leader, period_);
     const FollowerOutput<T>& drive = follower_.output();
+    Probe::end(StageId::Follower);
     const PostureCommand<T> posture = posture_stage(params_, setpoint, est, period_);
     flags |= posture.limit_flags;
+    Probe::end(StageId::Posture);
     T (&desired)[kJointCount] = out.telemetry.joint_rate_cmd;
     mix_joint_rates(params_, posture, drive.v_cmd, drive.omega_cmd, desired);
+    Probe::end(StageId::Mixer);
 
     const JointPidOutput<T> v = pid_.step(params_.pid, desired, in.joints.value.rate, in.joints.value.valid);
     monitor_.record_drive(desired, v.voltage);
@@ -141,6 +151,7 @@ void ControlStep<T>::run(const StepInputs<T>& in, StepOutputs<T>& out) {
     tm.v_est = est.v_odometry;
     tm.omega_est = est.omega_gyro;
     out.status.limit_flags = flags;
+    Probe::end(StageId::Pid);
 }
 
 extern template class ControlStep<Q16>;

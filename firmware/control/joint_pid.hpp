@@ -80,17 +80,47 @@ public:
     T clamped_output(int joint) const { return joint_[joint].clamped_output; }
 
 private:
+    // The derivative coefficients (a division and a 33-step ratio per joint kind) depend only
+    // on tau and dt: recomputed when those change, not every tick.
+    class CoefficientCache {
+    public:
+        const DerivativeCoefficients<T> (&of(const JointPidParams<T>& p))[kJointsPerLeg] {
+            const T taus[kJointsPerLeg] = {p.hip.derivative_tau, p.knee.derivative_tau,
+                                           p.wheel.derivative_tau};
+            bool same = valid_ && p.dt == dt_;
+            for (int k = 0; k < kJointsPerLeg; ++k) same = same && taus[k] == tau_[k];
+            if (!same) {
+                for (int k = 0; k < kJointsPerLeg; ++k) {
+                    tau_[k] = taus[k];
+                    value_[k] = derivative_coefficients(taus[k], p.dt);
+                }
+                dt_ = p.dt;
+                valid_ = true;
+            }
+            return value_;
+        }
+
+    private:
+        bool valid_ = false;
+        T dt_{};
+        T tau_[kJointsPerLeg]{};
+        DerivativeCoefficients<T> value_[kJointsPerLeg]{};
+    };
+
     struct JointState {
         Integrator<T> integral{};
         FilteredDerivative<T> acceleration{};
         T clamped_output{};  // the voltage actually commanded last tick
     };
     JointState joint_[kJointCount]{};
+    CoefficientCache coefficients_{};
 };
 
 template <class T>
 void JointRatePid<T>::reset() {
+    const CoefficientCache keep = coefficients_;  // still valid: it is keyed on its inputs
     *this = JointRatePid<T>{};
+    coefficients_ = keep;
 }
 
 template <class T>
@@ -100,11 +130,7 @@ JointPidOutput<T> JointRatePid<T>::step(const JointPidParams<T>& p,
                                         const bool (&valid)[kJointCount]) {
     JointPidOutput<T> out{};
     const T v_max = abs_of(p.max_voltage);
-    // One division per joint kind per tick, not per joint.
-    const DerivativeCoefficients<T> coefficients[kJointsPerLeg] = {
-        derivative_coefficients(p.hip.derivative_tau, p.dt),
-        derivative_coefficients(p.knee.derivative_tau, p.dt),
-        derivative_coefficients(p.wheel.derivative_tau, p.dt)};
+    const DerivativeCoefficients<T>(&coefficients)[kJointsPerLeg] = coefficients_.of(p);
     for (int j = 0; j < kJointCount; ++j) {
         JointState& s = joint_[j];
         if (!valid[j]) {

@@ -219,6 +219,56 @@ ControlStep<Q16> fixed_step(default_params<Q16>());
 ControlStep<float> float_step(default_params<float>());
 ControlStep<double> double_step(default_params<double>());
 
+// ---- instructions per stage ----
+// A second instantiation of the step whose probe reads SysTick at every stage boundary and
+// adds the interval to that stage. The reads cost a few instructions each (measured below as
+// probe_overhead_instructions: one begin + one end back to back); the headline step figures
+// above come from the unprobed step.
+struct SysTickStageProbe {
+    static inline uint32_t last = 0;
+    static inline uint64_t counts[kStageCount] = {};
+    static void begin() { last = systick_count(); }
+    static void end(StageId stage) {
+        const uint32_t now = systick_count();
+        counts[static_cast<int>(stage)] += counts_between(last, now);
+        last = now;
+    }
+    static void clear() {
+        for (uint64_t& c : counts) c = 0;
+    }
+};
+
+ControlStep<Q16, SysTickStageProbe> fixed_probed(default_params<Q16>());
+ControlStep<float, SysTickStageProbe> float_probed(default_params<float>());
+
+constexpr const char* kStageNames[kStageCount] = {"inputs", "estimator", "follower",
+                                                  "posture", "mixer", "pid"};
+
+__attribute__((noinline)) uint32_t probe_overhead_counts() {
+    SysTickStageProbe::clear();
+    for (int i = 0; i < kMathCalls; ++i) {
+        SysTickStageProbe::begin();
+        SysTickStageProbe::end(StageId::Inputs);
+    }
+    const uint64_t c = SysTickStageProbe::counts[0];
+    SysTickStageProbe::clear();
+    return static_cast<uint32_t>(c);
+}
+
+void report_stages(const char* name, uint32_t ticks) {
+    for (int k = 0; k < kStageCount; ++k) {
+        char key[64];
+        char* p = key;
+        for (const char* c = name; *c != '\0'; ++c) *p++ = *c;
+        for (const char* c = "_stage_"; *c != '\0'; ++c) *p++ = *c;
+        for (const char* c = kStageNames[k]; *c != '\0'; ++c) *p++ = *c;
+        for (const char* c = "_instructions"; *c != '\0'; ++c) *p++ = *c;
+        *p = '\0';
+        report_tenths(key, SysTickStageProbe::counts[k] * kInstructionsPerSysTickCount * 10u / ticks);
+    }
+    SysTickStageProbe::clear();
+}
+
 void report_step(const char* name, const StepStats& s, const StepStats& empty) {
     char key[48];
     auto make = [&](const char* suffix) {
@@ -273,5 +323,16 @@ int main() {
     replay<double>(
         [](const StepInputs<double>& i, StepOutputs<double>& o) { double_step.run(i, o); }, dbl);
     report_step("double", dbl, empty_replay<double>());
+
+    report_tenths("probe_overhead_instructions",
+                  uint64_t{probe_overhead_counts()} * kInstructionsPerSysTickCount * 10u / kMathCalls);
+    StepStats probed;
+    SysTickStageProbe::clear();
+    replay<Q16>([](const StepInputs<Q16>& i, StepOutputs<Q16>& o) { fixed_probed.run(i, o); }, probed);
+    report_stages("fixed", probed.ticks);
+    StepStats probed_f;
+    replay<float>([](const StepInputs<float>& i, StepOutputs<float>& o) { float_probed.run(i, o); },
+                  probed_f);
+    report_stages("float", probed_f.ticks);
     return 0;
 }
