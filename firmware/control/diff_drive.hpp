@@ -56,17 +56,4 @@ WheelRates<T> wheel_rates_from_body(const DiffDriveParams<T>& p, const BodyRates
     return WheelRates<T>{straight - turn, straight + turn};
 }
 
-extern template BodyRates<Q16> body_rates_from_wheels(const DiffDriveParams<Q16>&,
-                                                      const WheelRates<Q16>&);
-extern template WheelRates<Q16> wheel_rates_from_body(const DiffDriveParams<Q16>&,
-                                                      const BodyRates<Q16>&);
-extern template BodyRates<float> body_rates_from_wheels(const DiffDriveParams<float>&,
-                                                        const WheelRates<float>&);
-extern template WheelRates<float> wheel_rates_from_body(const DiffDriveParams<float>&,
-                                                        const BodyRates<float>&);
-extern template BodyRates<double> body_rates_from_wheels(const DiffDriveParams<double>&,
-                                                         const WheelRates<double>&);
-extern template WheelRates<double> wheel_rates_from_body(const DiffDriveParams<double>&,
-                                                         const BodyRates<double>&);
-
 }  // namespace mht

@@ -2,7 +2,7 @@
 
 namespace mht {
 
-template LegInverseResult<Q16> leg_damped_inverse(const LegGeometry<Q16>&, const LegTrig<Q16>&,
+template LegInverseResult<Q16> leg_damped_inverse(Q16, const LegTrig<Q16>&,
                                                   const LegDampingParams<Q16>&, Q16, Q16);
 template PostureCommand<Q16> posture_law(const ChassisGeometry<Q16>&,
                                          const PostureLawParams<Q16>&,

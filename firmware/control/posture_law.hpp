@@ -56,10 +56,18 @@ struct PostureCommand {
 
 namespace posture_detail {
 
-// Largest |rate| / limit over a leg's two joints.
+// Largest |rate| / limit over all legs' joints. The largest |rate| per kind is divided once:
+// a quotient rounded to nearest is monotone in its numerator for a positive limit, so this is
+// the largest of the eight quotients exactly, for two divisions instead of eight.
 template <class T>
-T rate_ratio(const LegRates<T>& r, const PostureLawParams<T>& p) {
-    return max_of(abs_of(r.hip) / p.hip_rate_max, abs_of(r.knee) / p.knee_rate_max);
+T rate_ratio(const LegRates<T> (&rates)[kLegCount], const PostureLawParams<T>& p) {
+    T hip = zero<T>();
+    T knee = zero<T>();
+    for (const LegRates<T>& r : rates) {
+        hip = max_of(hip, abs_of(r.hip));
+        knee = max_of(knee, abs_of(r.knee));
+    }
+    return max_of(hip / p.hip_rate_max, knee / p.knee_rate_max);
 }
 
 // A rate that keeps angle + rate dt inside [lo, hi], never pushing further out.
@@ -92,7 +100,7 @@ PostureCommand<T> posture_law(const ChassisGeometry<T>& g, const PostureLawParam
     const T e_roll = setpoint.roll - est.roll;
     const T half_separation = setpoint.wheel_separation * num<T>(0.5);
 
-    T worst_ratio = zero<T>();
+    const T rho = leg_shank_ratio(g.leg);  // once per tick, not per leg
     for (int i = 0; i < kLegCount; ++i) {
         const Leg leg = leg_of(i);
         const T x_desired = is_front(leg) ? half_separation : -half_separation;
@@ -102,11 +110,12 @@ PostureCommand<T> posture_law(const ChassisGeometry<T>& g, const PostureLawParam
         const T vz = (is_front(leg) ? pitch_part : -pitch_part) - k_height * e_height -
                      (is_left(leg) ? roll_part : -roll_part);
         const LegInverseResult<T> inv =
-            leg_damped_inverse(g.leg, legs[i].trig, p.damping, vx, vz);
+            leg_damped_inverse(rho, legs[i].trig, p.damping, vx, vz);
         if (inv.damped) cmd.limit_flags |= kLimitSingularity;
         cmd.rates[i] = inv.rates;
-        worst_ratio = max_of(worst_ratio, posture_detail::rate_ratio(inv.rates, p));
     }
+
+    const T worst_ratio = posture_detail::rate_ratio(cmd.rates, p);
 
     if (worst_ratio > num<T>(1.0)) {
         const T scale = num<T>(1.0) / worst_ratio;

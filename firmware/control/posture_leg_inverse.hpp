@@ -61,11 +61,17 @@ T solve_units_per_metre(const LegGeometry<T>& g) {
     return num<T>(kSolveScale) / g.thigh;
 }
 
-// vx, vz: the wheel centre's desired velocity relative to the hip in solve units (m/s times
-// solve_units_per_metre).
+// rho = L2 / L1: depends on the geometry only, so a caller solving several legs divides once.
 template <class T>
-LegInverseResult<T> leg_damped_inverse(const LegGeometry<T>& g, const LegTrig<T>& trig,
-                                       const LegDampingParams<T>& p, T vx, T vz) {
+T leg_shank_ratio(const LegGeometry<T>& g) {
+    return g.shank / g.thigh;
+}
+
+// vx, vz: the wheel centre's desired velocity relative to the hip in solve units (m/s times
+// solve_units_per_metre); rho: leg_shank_ratio().
+template <class T>
+LegInverseResult<T> leg_damped_inverse(T rho, const LegTrig<T>& trig, const LegDampingParams<T>& p,
+                                       T vx, T vz) {
     LegInverseResult<T> r;
     const T scale = num<T>(kSolveScale);
     const T s = abs_of(trig.sin_knee);
@@ -81,7 +87,6 @@ LegInverseResult<T> leg_damped_inverse(const LegGeometry<T>& g, const LegTrig<T>
     // in the thigh's frame, of length dist = scale d, at angle beta from the thigh.
     // h = 2 scale cos(q_k / 2) is scaled before squaring, so h^2 = 2 scale^2 (1 + cos q_k)
     // keeps its relative precision at the folded knee, where cos(q_k / 2) is small.
-    const T rho = g.shank / g.thigh;
     const T h = num<T>(2.0 * kSolveScale) * trig.cos_half_knee;
     const T h2 = h * h;
     const T a = scale * (num<T>(1.0) - rho) + rho * h2 * num<T>(0.5 / kSolveScale);
@@ -120,8 +125,13 @@ LegInverseResult<T> leg_damped_inverse(const LegGeometry<T>& g, const LegTrig<T>
     return r;
 }
 
-extern template LegInverseResult<Q16> leg_damped_inverse(const LegGeometry<Q16>&,
-                                                         const LegTrig<Q16>&,
+template <class T>
+LegInverseResult<T> leg_damped_inverse(const LegGeometry<T>& g, const LegTrig<T>& trig,
+                                       const LegDampingParams<T>& p, T vx, T vz) {
+    return leg_damped_inverse(leg_shank_ratio(g), trig, p, vx, vz);
+}
+
+extern template LegInverseResult<Q16> leg_damped_inverse(Q16, const LegTrig<Q16>&,
                                                          const LegDampingParams<Q16>&, Q16, Q16);
 
 }  // namespace mht

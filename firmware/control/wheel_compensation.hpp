@@ -35,7 +35,4 @@ void mix_wheel_rates(T wheel_radius, const PostureCommand<T>& posture, T drive_l
     }
 }
 
-extern template void mix_wheel_rates(Q16, const PostureCommand<Q16>&, Q16, Q16,
-                                     Q16 (&)[kLegCount]);
-
 }  // namespace mht

@@ -23,6 +23,7 @@
 #include "firmware/control/pid_terms.hpp"
 #include "firmware/math/q16.hpp"
 #include "firmware/math/scalar.hpp"
+#include "firmware/math/sin_cos.hpp"
 
 namespace mht {
 
@@ -31,6 +32,12 @@ struct AttitudeFilterParams {
     T time_constant = num<T>(1.0);  // tau, s
     T accel_gate = num<T>(0.2);     // relative deviation of |f| from g that rejects a sample
     T gravity = num<T>(9.80665);    // m/s^2
+};
+
+template <class T>
+struct AttitudeTrig {
+    SinCos<T> pitch{};
+    SinCos<T> roll{};
 };
 
 template <class T>
@@ -56,15 +63,17 @@ public:
             pitch_.add(atan2(-fx, sqrt(transverse2)), num<T>(1.0));
             roll_.add(atan2(fy, fz), num<T>(1.0));
             initialized_ = true;
+            trig_fresh_ = false;
             return;
         }
         const T pitch = pitch_.value();
         const T roll = roll_.value();
-        const T sin_roll = sin(roll);
-        const T cos_roll = cos(roll);
+        const AttitudeTrig<T> prior = trig();  // of the angles now; computed once per change
+        const T sin_roll = prior.roll.sin;
+        const T cos_roll = prior.roll.cos;
         // |pitch| stays far from 90 deg on a wheeled robot; the floor only keeps tan finite.
-        const T cos_pitch = max_of(cos(pitch), num<T>(0.05));
-        const T tan_pitch = sin(pitch) / cos_pitch;
+        const T cos_pitch = max_of(prior.pitch.cos, num<T>(0.05));
+        const T tan_pitch = prior.pitch.sin / cos_pitch;
         const T q = imu.gyro[1];
         const T r = imu.gyro[2];
         T roll_rate = imu.gyro[0] + tan_pitch * (sin_roll * q + cos_roll * r);
@@ -76,6 +85,7 @@ public:
         }
         pitch_.add(pitch_rate, dt);
         roll_.add(roll_rate, dt);
+        trig_fresh_ = false;
     }
 
     bool initialized() const { return initialized_; }
@@ -83,12 +93,24 @@ public:
     bool accel_usable() const { return accel_usable_; }
     T pitch() const { return pitch_.value(); }
     T roll() const { return roll_.value(); }
+    // sin and cos of pitch() and roll(), computed the first time they are asked for after the
+    // angles changed: the posture estimate uses them this tick, the next update() the same
+    // values again (the attitude trig once per tick, not twice).
+    const AttitudeTrig<T>& trig() {
+        if (!trig_fresh_) {
+            trig_ = AttitudeTrig<T>{sincos(pitch_.value()), sincos(roll_.value())};
+            trig_fresh_ = true;
+        }
+        return trig_;
+    }
 
 private:
     Integrator<T> pitch_{};
     Integrator<T> roll_{};
     bool initialized_ = false;
     bool accel_usable_ = false;
+    bool trig_fresh_ = false;
+    AttitudeTrig<T> trig_{};
 };
 
 extern template class AttitudeFilter<Q16>;

@@ -43,16 +43,18 @@ LegState<T> leg_state(const LegGeometry<T>& g, const LegAngles<T>& q) {
     return s;
 }
 
+// pitch_trig, roll_trig: sincos of pitch and roll (the attitude filter's, computed once per tick).
 template <class T>
 PostureEstimate<T> estimate_posture(const ChassisGeometry<T>& g, T pitch, T roll,
+                                    const SinCos<T>& pitch_trig, const SinCos<T>& roll_trig,
                                     const LegState<T> (&legs)[kLegCount]) {
     PostureEstimate<T> e;
     e.pitch = pitch;
     e.roll = roll;
-    const T sin_pitch = sin(pitch);
-    const T cos_pitch = cos(pitch);
-    const T lateral = cos_pitch * sin(roll);
-    const T vertical = cos_pitch * cos(roll);
+    const T sin_pitch = pitch_trig.sin;
+    const T cos_pitch = pitch_trig.cos;
+    const T lateral = cos_pitch * roll_trig.sin;
+    const T vertical = cos_pitch * roll_trig.cos;
     T depth_sum = zero<T>();
     for (int i = 0; i < kLegCount; ++i) {
         const T px = hip_x_of(g, i) + legs[i].wheel.x;
@@ -63,8 +65,10 @@ PostureEstimate<T> estimate_posture(const ChassisGeometry<T>& g, T pitch, T roll
     return e;
 }
 
-extern template LegState<Q16> leg_state(const LegGeometry<Q16>&, const LegAngles<Q16>&);
-extern template PostureEstimate<Q16> estimate_posture(const ChassisGeometry<Q16>&, Q16, Q16,
-                                                      const LegState<Q16> (&)[kLegCount]);
+template <class T>
+PostureEstimate<T> estimate_posture(const ChassisGeometry<T>& g, T pitch, T roll,
+                                    const LegState<T> (&legs)[kLegCount]) {
+    return estimate_posture(g, pitch, roll, sincos(pitch), sincos(roll), legs);
+}
 
 }  // namespace mht

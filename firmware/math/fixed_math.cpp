@@ -221,6 +221,10 @@ Q16 sin(BinAngle a) { return sin_of_counts(a.counts()); }
 Q16 cos(BinAngle a) { return sin_of_counts(a.counts() + kQuarterTurn); }
 Q16 sin(Q16 radians) { return sin(BinAngle::from_radians(radians)); }
 Q16 cos(Q16 radians) { return cos(BinAngle::from_radians(radians)); }
+SinCos<Q16> sincos(BinAngle a) {
+    return SinCos<Q16>{sin_of_counts(a.counts()), sin_of_counts(a.counts() + kQuarterTurn)};
+}
+SinCos<Q16> sincos(Q16 radians) { return sincos(BinAngle::from_radians(radians)); }
 
 Q16 atan2(Q16 y, Q16 x) {
     return angle_of(magnitude(y.raw()), magnitude(x.raw()), y.raw() < 0, x.raw() < 0);

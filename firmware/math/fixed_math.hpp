@@ -6,6 +6,7 @@
 
 #include "firmware/math/angle.hpp"
 #include "firmware/math/q16.hpp"
+#include "firmware/math/sin_cos.hpp"
 
 namespace mht {
 
@@ -15,6 +16,9 @@ Q16 cos(Q16 radians);
 // Binary-angle forms: the natural input for wrapping angles (heading, wheel angle).
 Q16 sin(BinAngle a);
 Q16 cos(BinAngle a);
+// Both, from one range reduction; each equal to the separate call's result.
+SinCos<Q16> sincos(Q16 radians);
+SinCos<Q16> sincos(BinAngle a);
 // Radians in [-pi, pi]; atan2(0, 0) = 0.
 Q16 atan2(Q16 y, Q16 x);
 // sqrt of a negative number is 0.

@@ -60,7 +60,7 @@ struct LegJointLimits {
 };
 
 // The trigonometric values FK, the Jacobian and the posture law share: computed once per leg
-// per tick (six calls).
+// per tick (two sincos, two single calls).
 template <class T>
 struct LegTrig {
     T sin_hip{}, cos_hip{};
@@ -73,9 +73,9 @@ struct LegTrig {
 
 template <class T>
 LegTrig<T> leg_trig(const LegAngles<T>& q) {
-    const T shank_angle = q.hip + q.knee;
-    return LegTrig<T>{sin(q.hip),  cos(q.hip), sin(shank_angle), cos(shank_angle),
-                      sin(q.knee), cos(q.knee * num<T>(0.5))};
+    const SinCos<T> hip = sincos(q.hip);
+    const SinCos<T> shank = sincos(q.hip + q.knee);
+    return LegTrig<T>{hip.sin, hip.cos, shank.sin, shank.cos, sin(q.knee), cos(q.knee * num<T>(0.5))};
 }
 
 template <class T>
@@ -139,11 +139,6 @@ bool within_limits(const LegJointLimits<T>& lim, const LegAngles<T>& q) {
            !(q.knee > lim.knee_max);
 }
 
-extern template LegTrig<Q16> leg_trig(const LegAngles<Q16>&);
-extern template LegPoint<Q16> leg_forward(const LegGeometry<Q16>&, const LegTrig<Q16>&);
-extern template LegPoint<Q16> leg_forward(const LegGeometry<Q16>&, const LegAngles<Q16>&);
-extern template LegJacobian<Q16> leg_jacobian(const LegGeometry<Q16>&, const LegTrig<Q16>&);
-extern template Q16 leg_jacobian_determinant(const LegGeometry<Q16>&, const LegTrig<Q16>&);
 extern template LegIkResult<Q16> leg_inverse(const LegGeometry<Q16>&, const LegPoint<Q16>&);
 
 }  // namespace mht

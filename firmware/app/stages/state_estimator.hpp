@@ -40,7 +40,9 @@ public:
                                      jf.angle[joint_index(leg_of(i), JointKind::Knee)]};
                 e_.legs[i] = leg_state(p.geometry.leg, q);
             }
-            e_.posture = estimate_posture(p.geometry, attitude_.pitch(), attitude_.roll(), e_.legs);
+            const AttitudeTrig<T>& trig = attitude_.trig();
+            e_.posture = estimate_posture(p.geometry, attitude_.pitch(), attitude_.roll(), trig.pitch,
+                                          trig.roll, e_.legs);
         }
         // A wheel's rolling rate is its joint rate less the leg's rotation (conventions.hpp).
         T rolling[kLegCount]{};
