@@ -82,6 +82,18 @@ add_test(NAME pil_step_bit_exact
                  ${host_ref_dir}/bin/pil_step_host $<TARGET_FILE:pil_step>
                  ${PROJECT_SOURCE_DIR}/host_sim/scenarios/quarter_circle.json
                  ${CMAKE_BINARY_DIR}/pil/quarter_circle 5000)
+# The same with the enhanced follower (the controller choice is one of the input words) and
+# over a fault run (the leader occluded for 2 s).
+add_test(NAME pil_step_enhanced_bit_exact
+         COMMAND ${here}/compare_step_replay.sh ${host_ref_dir}/bin/pil_record_host
+                 ${host_ref_dir}/bin/pil_step_host $<TARGET_FILE:pil_step>
+                 ${PROJECT_SOURCE_DIR}/host_sim/scenarios/quarter_circle.json
+                 ${CMAKE_BINARY_DIR}/pil/quarter_circle_enhanced 5000 --controller enhanced)
+add_test(NAME pil_step_fault_run_bit_exact
+         COMMAND ${here}/compare_step_replay.sh ${host_ref_dir}/bin/pil_record_host
+                 ${host_ref_dir}/bin/pil_step_host $<TARGET_FILE:pil_step>
+                 ${PROJECT_SOURCE_DIR}/host_sim/scenarios/quarter_circle.json
+                 ${CMAKE_BINARY_DIR}/pil/quarter_circle_occlusion 1400 --duration 9 --fault occlusion@5+2)
 
 # The App itself on the Cortex-M4, CAN path included: the frames a closed-loop host run's App
 # received are replayed into the QEMU build through the board's CAN port; every frame it sends
@@ -94,7 +106,8 @@ add_test(NAME pil_app_can_bit_exact
 
 set_tests_properties(qemu_semihosting_exit_status qemu_hal_timing
                      qemu_app_loop_idles_without_inputs pil_math_bit_exact
-                     pil_step_bit_exact pil_app_can_bit_exact PROPERTIES LABELS "target;pil")
+                     pil_step_bit_exact pil_step_enhanced_bit_exact pil_step_fault_run_bit_exact
+                     pil_app_can_bit_exact PROPERTIES LABELS "target;pil")
 
 # The benchmark program of tools/pil-bench. Its figures are reported, not judged; the test
 # only keeps the program producing all of them.

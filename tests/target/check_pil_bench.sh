@@ -12,7 +12,7 @@ mkdir -p "$work"
 work=$(cd "$work" && pwd)
 "$recorder" "$scenario" "$work/inputs.bin" "$work/outputs.bin"
 "$here/run_qemu.sh" --icount --timeout 600 "$elf" "$work/inputs.bin" > "$work/bench.log"
-ticks=$(( ($(stat -c %s "$work/inputs.bin") - 16) / (63 * 4) ))
+ticks=$(( ($(stat -c %s "$work/inputs.bin") - 16) / (64 * 4) ))
 status=0
 for key in fixed_step_instructions float_step_instructions double_step_instructions \
            sin_instructions atan2_instructions sqrt_instructions acos_instructions stack_bytes; do

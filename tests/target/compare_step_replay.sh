@@ -5,17 +5,19 @@
 #   2. replay the inputs through the host build, open loop      -> must equal 1's outputs
 #   3. replay the inputs through the Cortex-M4 build on QEMU    -> must equal 1's outputs
 # Every output word of every tick is compared (cmp); a mismatch names the tick and the word.
-# Usage: compare_step_replay.sh RECORDER HOST_REPLAY QEMU_ELF SCENARIO.json WORKDIR MIN_TICKS
+# Usage: compare_step_replay.sh RECORDER HOST_REPLAY QEMU_ELF SCENARIO.json WORKDIR MIN_TICKS [OPTION...]
+# (OPTIONs go to the recorder: --controller enhanced, --fault SPEC, --duration S)
 set -euo pipefail
-[ $# -eq 6 ] || { echo "usage: $0 RECORDER HOST_REPLAY QEMU_ELF SCENARIO.json WORKDIR MIN_TICKS" >&2; exit 2; }
+[ $# -ge 6 ] || { echo "usage: $0 RECORDER HOST_REPLAY QEMU_ELF SCENARIO.json WORKDIR MIN_TICKS [OPTION...]" >&2; exit 2; }
 recorder=$1 host=$2 elf=$3 scenario=$4 work=$5 min_ticks=$6
+shift 6
 here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$work"
 work=$(cd "$work" && pwd)
 inputs=$work/inputs.bin
 closed=$work/closed_loop_outputs.bin
 
-"$recorder" "$scenario" "$inputs" "$closed"
+"$recorder" "$scenario" "$inputs" "$closed" "$@"
 "$host" "$inputs" "$work/host_outputs.bin" > "$work/host.out"
 "$here/run_qemu.sh" --timeout 600 "$elf" "$inputs" "$work/qemu_outputs.bin" > "$work/qemu.out"
 

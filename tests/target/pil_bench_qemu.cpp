@@ -255,43 +255,86 @@ __attribute__((noinline)) uint32_t probe_overhead_counts() {
     return static_cast<uint32_t>(c);
 }
 
+
+// Keys are <prefix><type><suffix>: the first replay's prefix is empty (the figures
+// tools/pil-bench has always read), the others' "<replay name>.".
+const char* key_prefix = "";
+
+const char* make_key(const char* name, const char* suffix) {
+    static char key[96];
+    char* p = key;
+    for (const char* c = key_prefix; *c != '\0'; ++c) *p++ = *c;
+    for (const char* c = name; *c != '\0'; ++c) *p++ = *c;
+    for (const char* c = suffix; *c != '\0'; ++c) *p++ = *c;
+    *p = '\0';
+    return key;
+}
+
+void report_step(const char* name, const StepStats& s, const StepStats& empty) {
+    const uint64_t step_counts = s.loop_counts > empty.loop_counts ? s.loop_counts - empty.loop_counts : 0u;
+    report_tenths(make_key(name, "_step_instructions"),
+                  step_counts * kInstructionsPerSysTickCount * 10u / s.ticks);
+    report(make_key(name, "_step_instructions_max"), s.max_counts * kInstructionsPerSysTickCount);
+    report(make_key(name, "_step_ticks"), s.ticks);
+    report(make_key(name, "_step_follow_ticks"), s.follow_ticks);
+}
+
 void report_stages(const char* name, uint32_t ticks) {
     for (int k = 0; k < kStageCount; ++k) {
-        char key[64];
-        char* p = key;
-        for (const char* c = name; *c != '\0'; ++c) *p++ = *c;
+        char suffix[40];
+        char* p = suffix;
         for (const char* c = "_stage_"; *c != '\0'; ++c) *p++ = *c;
         for (const char* c = kStageNames[k]; *c != '\0'; ++c) *p++ = *c;
         for (const char* c = "_instructions"; *c != '\0'; ++c) *p++ = *c;
         *p = '\0';
-        report_tenths(key, SysTickStageProbe::counts[k] * kInstructionsPerSysTickCount * 10u / ticks);
+        report_tenths(make_key(name, suffix),
+                      SysTickStageProbe::counts[k] * kInstructionsPerSysTickCount * 10u / ticks);
     }
     SysTickStageProbe::clear();
 }
 
-void report_step(const char* name, const StepStats& s, const StepStats& empty) {
-    char key[48];
-    auto make = [&](const char* suffix) {
-        char* p = key;
-        for (const char* c = name; *c != '\0'; ++c) *p++ = *c;
-        for (const char* c = suffix; *c != '\0'; ++c) *p++ = *c;
-        *p = '\0';
-        return key;
-    };
-    const uint64_t step_counts = s.loop_counts > empty.loop_counts ? s.loop_counts - empty.loop_counts : 0u;
-    report_tenths(make("_step_instructions"),
-                  step_counts * kInstructionsPerSysTickCount * 10u / s.ticks);
-    report(make("_step_instructions_max"), s.max_counts * kInstructionsPerSysTickCount);
-    report(make("_step_ticks"), s.ticks);
-    report(make("_step_follow_ticks"), s.follow_ticks);
+// Every replay starts from a freshly booted step, as the recording did.
+template <class Step, class T>
+void reboot(Step& step) {
+    step = Step(default_params<T>());
+}
+
+// The Q16 and float steps (plain and probed) over the recording at recording_path.
+bool replay_fixed_and_float() {
+    reboot<ControlStep<Q16>, Q16>(fixed_step);
+    reboot<ControlStep<float>, float>(float_step);
+    reboot<ControlStep<Q16, SysTickStageProbe>, Q16>(fixed_probed);
+    reboot<ControlStep<float, SysTickStageProbe>, float>(float_probed);
+    StepStats fixed;
+    if (!replay<Q16>([](const StepInputs<Q16>& i, StepOutputs<Q16>& o) { fixed_step.run(i, o); }, fixed)) {
+        return false;
+    }
+    report_step("fixed", fixed, empty_replay<Q16>());
+    StepStats single;
+    replay<float>([](const StepInputs<float>& i, StepOutputs<float>& o) { float_step.run(i, o); },
+                  single);
+    report_step("float", single, empty_replay<float>());
+    StepStats probed;
+    SysTickStageProbe::clear();
+    replay<Q16>([](const StepInputs<Q16>& i, StepOutputs<Q16>& o) { fixed_probed.run(i, o); }, probed);
+    report_stages("fixed", probed.ticks);
+    StepStats probed_f;
+    replay<float>([](const StepInputs<float>& i, StepOutputs<float>& o) { float_probed.run(i, o); },
+                  probed_f);
+    report_stages("float", probed_f.ticks);
+    return true;
 }
 
 }  // namespace
 
+// pil_bench INPUTS.bin [NAME INPUTS.bin]...: the first recording gives the unprefixed figures
+// (with the stack and the double step), each further one "NAME." figures of Q16 and float.
 int main() {
-    const char* argv[4];
-    if (command_line(argv, 4) != 2) {
-        write_text("usage: pil_bench INPUTS.bin\n");
+    constexpr int kMaxArgs = 12;
+    const char* argv[kMaxArgs];
+    const int argc = command_line(argv, kMaxArgs);
+    if (argc < 2 || argc % 2 != 0) {
+        write_text("usage: pil_bench INPUTS.bin [NAME INPUTS.bin]...\n");
         return 2;
     }
     recording_path = argv[1];
@@ -299,6 +342,8 @@ int main() {
     report("instructions_per_systick_count", kInstructionsPerSysTickCount);
 
     bench_math();
+    report_tenths("probe_overhead_instructions",
+                  uint64_t{probe_overhead_counts()} * kInstructionsPerSysTickCount * 10u / kMathCalls);
 
     StepStats fixed;
     runtime::paint_stack();
@@ -309,30 +354,28 @@ int main() {
         write_text("pil_bench: cannot read the recording\n");
         return 1;
     }
-    report_step("fixed", fixed, empty_replay<Q16>());
     report("stack_bytes", high_water);
     const uint32_t above_call = reinterpret_cast<uint32_t>(_estack) - fixed.sp_at_call;
     report("step_stack_bytes", high_water > above_call ? high_water - above_call : 0u);
-
-    StepStats single;
-    replay<float>([](const StepInputs<float>& i, StepOutputs<float>& o) { float_step.run(i, o); },
-                  single);
-    report_step("float", single, empty_replay<float>());
 
     StepStats dbl;
     replay<double>(
         [](const StepInputs<double>& i, StepOutputs<double>& o) { double_step.run(i, o); }, dbl);
     report_step("double", dbl, empty_replay<double>());
 
-    report_tenths("probe_overhead_instructions",
-                  uint64_t{probe_overhead_counts()} * kInstructionsPerSysTickCount * 10u / kMathCalls);
-    StepStats probed;
-    SysTickStageProbe::clear();
-    replay<Q16>([](const StepInputs<Q16>& i, StepOutputs<Q16>& o) { fixed_probed.run(i, o); }, probed);
-    report_stages("fixed", probed.ticks);
-    StepStats probed_f;
-    replay<float>([](const StepInputs<float>& i, StepOutputs<float>& o) { float_probed.run(i, o); },
-                  probed_f);
-    report_stages("float", probed_f.ticks);
+    if (!replay_fixed_and_float()) return 1;
+    for (int a = 2; a + 1 < argc; a += 2) {
+        char prefix[48];
+        char* p = prefix;
+        for (const char* c = argv[a]; *c != '\0' && p < prefix + sizeof prefix - 2; ++c) *p++ = *c;
+        *p++ = '.';
+        *p = '\0';
+        key_prefix = prefix;
+        recording_path = argv[a + 1];
+        if (!replay_fixed_and_float()) {
+            write_text("pil_bench: cannot read a recording\n");
+            return 1;
+        }
+    }
     return 0;
 }

@@ -15,9 +15,9 @@
 namespace mht::pil {
 
 constexpr uint32_t kRecordMagic = 0x5254484Du;  // "MHTR"
-constexpr uint32_t kRecordVersion = 2;  // 2: StepInputs::bus_off
+constexpr uint32_t kRecordVersion = 3;  // 2: StepInputs::bus_off; 3: the controller choice
 constexpr int kHeaderWords = 4;
-constexpr int kInputWords = 63;
+constexpr int kInputWords = 64;
 constexpr int kOutputWords = 40;
 
 // A new field in step_io.hpp changes these sizes: add it to visit_inputs / visit_outputs
@@ -38,6 +38,7 @@ struct WordWriter {
     void operator()(const bool& v) { out[n++] = v ? 1u : 0u; }
     void operator()(const Mode& v) { out[n++] = static_cast<uint32_t>(v); }
     void operator()(const ModeRequest& v) { out[n++] = static_cast<uint32_t>(v); }
+    void operator()(const ControllerKind& v) { out[n++] = static_cast<uint32_t>(v); }
 };
 
 // Reader: fills each field from one word.
@@ -49,6 +50,7 @@ struct WordReader {
     void operator()(uint8_t& v) { v = static_cast<uint8_t>(in[n++]); }
     void operator()(bool& v) { v = in[n++] != 0u; }
     void operator()(ModeRequest& v) { v = static_cast<ModeRequest>(in[n++]); }
+    void operator()(ControllerKind& v) { v = static_cast<ControllerKind>(in[n++]); }
 };
 
 template <class In, class Io>
@@ -77,6 +79,7 @@ void visit_inputs(In& s, Io& io) {
     io(s.command.posture.height);
     io(s.command.posture.wheel_separation);
     io(s.command.turn_override);
+    io(s.command.controller);
     io(s.command_age_us);
     io(s.bus_off);
 }
@@ -159,6 +162,7 @@ StepInputs<T> convert_inputs(const StepInputs<Q16>& q) {
     s.command.posture.height = to_number<T>(q.command.posture.height);
     s.command.posture.wheel_separation = to_number<T>(q.command.posture.wheel_separation);
     s.command.turn_override = q.command.turn_override;
+    s.command.controller = q.command.controller;
     s.command_age_us = q.command_age_us;
     s.bus_off = q.bus_off;
     return s;
