@@ -21,6 +21,12 @@ target_compile_options(mht_strict_warnings INTERFACE
 add_library(mht_embedded_flags INTERFACE)
 target_compile_options(mht_embedded_flags INTERFACE
     $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
+# Cross builds also write GCC's per-function stack figures and call graph (.su, .ci next to
+# each object; code generation is unchanged): tests/stack_usage.py bounds the tick's stack
+# from them (ctest k64f_stack_budget).
+if(MHT_TARGET)
+    target_compile_options(mht_embedded_flags INTERFACE -fstack-usage -fcallgraph-info=su)
+endif()
 
 add_subdirectory(firmware)
 

@@ -23,6 +23,7 @@ import sys
 
 NODE = re.compile(r'^node: \{ title: "([^"]+)" label: "((?:[^"\\]|\\.)*)"')
 EDGE = re.compile(r'^edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"')
+UNIT_PREFIX = re.compile(r'^[^:"]+\.(?:cpp|cc|cxx|c|S):')
 BYTES = re.compile(r'\\n(\d+) bytes \(([a-z,]+)\)')
 # Leaf routines GCC gives no figure for: newlib's memcpy/memset and libgcc's assembly helpers
 # push at most a few registers; 16 bytes each is a conservative count.
@@ -34,7 +35,8 @@ KNOWN_LEAVES = {name: 16 for name in (
 
 def key(title):
     # "path/file.cpp:_Z..." for a function of that unit; "_Z..." for an external one.
-    return title.rsplit(":", 1)[-1] if ":" in title and title.startswith("/") else title
+    # The unit's path is absolute or relative to the build directory (Ninja: "../../x.cpp").
+    return title.split(":", 1)[1] if UNIT_PREFIX.match(title) else title
 
 
 def load(build_dir):

@@ -28,7 +28,9 @@ MEMORY
     SRAM_U        (rw) : ORIGIN = 0x20000000, LENGTH = 192K
 }
 
-STACK_SIZE = 16K;
+/* Twice the 2 KiB stack budget (ctest k64f_stack_budget bounds the control step, tools/pil-bench
+ * paints the whole program); static RAM (.data + .bss + this) stays under 16 KiB. */
+STACK_SIZE = 4K;
 
 SECTIONS
 {

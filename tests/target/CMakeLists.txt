@@ -23,6 +23,16 @@ if(MHT_TARGET STREQUAL "k64f")
     mht_target_executable(fp_probe fp_probe.cpp)
     add_test(NAME k64f_floating_point_check_rejects_probe
              COMMAND sh -c "${here}/check_no_floating_point.sh $<TARGET_FILE:fp_probe>; test $? -eq 1")
+    # Issue 17's budgets: flash (text + data) <= 64 KiB, static RAM (data + bss + the reserved
+    # stack) <= 16 KiB, and the control step's worst-case stack <= 2 KiB from GCC's own
+    # per-function figures (-fstack-usage -fcallgraph-info, CMakeLists.txt). The whole tick
+    # is not a static bound (the flash device is called through function pointers); its
+    # painted high-water mark is in tools/pil-bench.
+    add_test(NAME k64f_image_budget COMMAND ${here}/check_image_budget.sh ${fw} 65536 16384)
+    add_test(NAME k64f_stack_budget
+             COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/stack_usage.py ${CMAKE_BINARY_DIR}
+                     ControlStepINS_3Q16ENS_12NoStageProbeEE3run --budget 2048)
+    set_tests_properties(k64f_image_budget k64f_stack_budget PROPERTIES LABELS target)
     set_tests_properties(k64f_flash_config_unsecured k64f_flash_config_check_rejects_bad_fields
                          k64f_vector_table k64f_links_no_allocation
                          k64f_image_has_no_floating_point k64f_floating_point_check_rejects_probe
