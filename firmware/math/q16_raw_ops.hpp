@@ -1,7 +1,7 @@
 // The saturating raw arithmetic under Q16: one definition of each operation's result, two
 // implementations of it. On the Cortex-M4 (ARMv7E-M, DSP extension) each compiles to the
-// single saturating instructions: QADD, QSUB, and SMULL + rounding add + SSAT for the
-// product. Everywhere else (host, host-asan, constant evaluation) portable C++ computes the
+// single saturating instructions: QADD, QSUB, and SMULL + rounding add + one range compare
+// for the product. Everywhere else (host, host-asan, constant evaluation) portable C++ computes the
 // same value; tests/firmware/math/q16_raw_ops_test.cpp pins it, and the PIL math digests
 // compare the two builds bit for bit.
 //
@@ -11,7 +11,7 @@
 //
 // Why inline asm for the product: GCC widens a multiply to 64x64 (UMULL + 2 MLA + fix-ups)
 // when it can prove an operand's sign, and it builds the saturation from 64-bit compares;
-// the asm hands it SMULL's two result words and SSAT's range test instead.
+// the asm hands it SMULL's two result words and a one-compare range test instead.
 #pragma once
 
 #include <cstdint>
@@ -45,22 +45,24 @@ inline int32_t sub_dsp(int32_t a, int32_t b) {
     __asm__("qsub %0, %1, %2" : "=r"(r) : "r"(a), "r"(b));
     return r;
 }
-// p = a * b + 2^15 (64-bit, cannot overflow: |a * b| <= 2^62); the result fits iff the high
-// word is in [-2^15, 2^15), which SSAT #16 tests in one instruction. Otherwise the rail of
-// the sign: INT32_MAX ^ (hi >> 31).
+// p = a * b + 2^15 (64-bit, cannot overflow: |a * b| <= 2^62) as hi:lo, r = bits 16..47 of p.
+// r is the result iff it did not lose high bits, i.e. hi equals r's top half sign-extended
+// (hi == r >> 16, one compare with a shifted operand); otherwise the rail of p's sign,
+// INT32_MAX ^ (hi >> 31). Seven instructions on the path that fits.
 inline int32_t mul_dsp(int32_t a, int32_t b) {
     uint32_t lo;
     int32_t hi;
-    __asm__("smull %0, %1, %2, %3\n\t"
+    int32_t r;
+    __asm__("smull %0, %1, %3, %4\n\t"
             "adds %0, %0, #0x8000\n\t"
-            "adc %1, %1, #0"
-            : "=&r"(lo), "=&r"(hi)
+            "adc %1, %1, #0\n\t"
+            "lsr %0, %0, #16\n\t"
+            "orr %2, %0, %1, lsl #16"
+            : "=&r"(lo), "=&r"(hi), "=&r"(r)
             : "r"(a), "r"(b)
             : "cc");
-    int32_t in_range;
-    __asm__("ssat %0, #16, %1" : "=r"(in_range) : "r"(hi));
-    if (__builtin_expect(in_range != hi, 0)) return INT32_MAX ^ (hi >> 31);
-    return static_cast<int32_t>((static_cast<uint32_t>(hi) << 16) | (lo >> 16));
+    if (__builtin_expect(hi != (r >> 16), 0)) return INT32_MAX ^ (hi >> 31);
+    return r;
 }
 #endif
 
