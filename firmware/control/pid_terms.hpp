@@ -57,7 +57,11 @@ public:
     constexpr void reset() { sum_q32_ = 0; }
     // Exact: the product of two Q16 raw values is the Q32.32 value of the product, and the
     // clamp below keeps sum_q32_ within +-2^47, so neither the product nor the sum overflows.
-    constexpr void add(Q16 rate, Q16 dt) { sum_q32_ += int64_t{rate.raw()} * dt.raw(); }
+    // (The operands go through opaque_raw so GCC emits one SMLAL, not a 64x64 multiply, when
+    // it can prove a sign: the rate is often a clamped value.)
+    constexpr void add(Q16 rate, Q16 dt) {
+        sum_q32_ += int64_t{q16_raw::opaque(rate.raw())} * q16_raw::opaque(dt.raw());
+    }
     constexpr void clamp_to(Q16 limit) {
         const int64_t hi = int64_t{abs(limit).raw()} * Q16::kOneRaw;
         sum_q32_ = sum_q32_ > hi ? hi : (sum_q32_ < -hi ? -hi : sum_q32_);

@@ -52,9 +52,8 @@ public:
         const T fz = imu.accel[2];
         const T transverse2 = fy * fy + fz * fz;
         const T norm2 = fx * fx + transverse2;
-        const T g_lo = p.gravity * (num<T>(1.0) - p.accel_gate);
-        const T g_hi = p.gravity * (num<T>(1.0) + p.accel_gate);
-        accel_usable_ = !(norm2 < g_lo * g_lo) && !(norm2 > g_hi * g_hi);
+        const Constants& c = constants(p, dt);
+        accel_usable_ = !(norm2 < c.norm2_min) && !(norm2 > c.norm2_max);
         if (!initialized_) {
             if (!accel_usable_) return;
             // A reset integrator plus value x 1 s holds exactly value.
@@ -79,7 +78,7 @@ public:
         T roll_rate = imu.gyro[0] + tan_pitch * (sin_roll * q + cos_roll * r);
         T pitch_rate = cos_roll * q - sin_roll * r;
         if (accel_usable_) {
-            const T gain = num<T>(1.0) / (p.time_constant + dt);  // 1/s
+            const T gain = c.gain;  // 1/s
             pitch_rate = pitch_rate + gain * (atan2(-fx, sqrt(transverse2)) - pitch);
             roll_rate = roll_rate + gain * (atan2(fy, fz) - roll);
         }
@@ -105,6 +104,27 @@ public:
     }
 
 private:
+    // What depends on the parameters and dt only, recomputed when they change.
+    struct Constants {
+        bool valid = false;
+        T gravity{}, accel_gate{}, time_constant{}, dt{};  // the inputs
+        T norm2_min{}, norm2_max{};  // |f|^2 gate: (g (1 -+ gate))^2
+        T gain{};                    // 1 / (tau + dt)
+    };
+    const Constants& constants(const AttitudeFilterParams<T>& p, T dt) {
+        Constants& c = constants_;
+        if (c.valid && c.gravity == p.gravity && c.accel_gate == p.accel_gate &&
+            c.time_constant == p.time_constant && c.dt == dt) {
+            return c;
+        }
+        const T g_lo = p.gravity * (num<T>(1.0) - p.accel_gate);
+        const T g_hi = p.gravity * (num<T>(1.0) + p.accel_gate);
+        c = Constants{true, p.gravity, p.accel_gate, p.time_constant, dt,
+                      g_lo * g_lo, g_hi * g_hi, num<T>(1.0) / (p.time_constant + dt)};
+        return c;
+    }
+
+    Constants constants_{};
     Integrator<T> pitch_{};
     Integrator<T> roll_{};
     bool initialized_ = false;

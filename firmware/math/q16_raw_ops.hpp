@@ -66,6 +66,22 @@ inline int32_t mul_dsp(int32_t a, int32_t b) {
 }
 #endif
 
+// The value unchanged, its range hidden from GCC's value analysis on the M4 (no code): a
+// product of two int32 it cannot prove signs for stays one SMULL / SMLAL.
+#if MHT_Q16_ARM_DSP
+inline int32_t opaque_dsp(int32_t v) {
+    __asm__("" : "+r"(v));
+    return v;
+}
+#endif
+
+constexpr int32_t opaque(int32_t v) {
+#if MHT_Q16_ARM_DSP
+    if (!__builtin_is_constant_evaluated()) return opaque_dsp(v);
+#endif
+    return v;
+}
+
 constexpr int32_t add(int32_t a, int32_t b) {
 #if MHT_Q16_ARM_DSP
     if (!__builtin_is_constant_evaluated()) return add_dsp(a, b);

@@ -31,10 +31,12 @@ public:
         } else if (!health.imu_fresh) {
             attitude_.reset();
         }
-        e_ = StateEstimate<T>{};
         e_.attitude_ready = attitude_.initialized();
         const JointFeedback<T>& jf = in.joints.value;
-        if (health.joints_fresh) {
+        if (!health.joints_fresh) {
+            for (LegState<T>& leg : e_.legs) leg = LegState<T>{};
+            e_.posture = PostureEstimate<T>{};
+        } else {  // every leg and the posture written below: nothing to clear first
             for (int i = 0; i < kLegCount; ++i) {
                 const LegAngles<T> q{jf.angle[joint_index(leg_of(i), JointKind::Hip)],
                                      jf.angle[joint_index(leg_of(i), JointKind::Knee)]};
