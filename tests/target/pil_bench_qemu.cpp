@@ -64,7 +64,9 @@ volatile int32_t sink;
 volatile float fsink;
 
 __attribute__((noipa)) Q16 empty_unary(Q16 x) { return x; }
-__attribute__((noipa)) Q16 empty_binary(Q16 y, Q16 x) { return y + x; }
+// One EOR, whatever the Q16 operators compile to (a Q16 add here would move the baseline
+// whenever the add's own code changes).
+__attribute__((noipa)) Q16 empty_binary(Q16 y, Q16 x) { return Q16::from_raw(y.raw() ^ x.raw()); }
 __attribute__((noipa)) float empty_unary_f(float x) { return x; }
 __attribute__((noipa)) float empty_binary_f(float y, float x) { return y + x; }
 // The Q16 operators are inline; out of line here so they are measured like the functions.
