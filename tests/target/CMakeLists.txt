@@ -26,6 +26,16 @@ if(MHT_TARGET STREQUAL "k64f")
     mht_target_executable(fp_probe fp_probe.cpp)
     add_test(NAME k64f_floating_point_check_rejects_probe
              COMMAND sh -c "${here}/check_no_floating_point.sh $<TARGET_FILE:fp_probe>; test $? -eq 1")
+    # Issue 17's budgets: flash (text + data) <= 64 KiB, static RAM (data + bss + the reserved
+    # stack) <= 16 KiB, and the control step's worst-case stack <= 2 KiB from GCC's own
+    # per-function figures (-fstack-usage -fcallgraph-info, CMakeLists.txt). The whole tick
+    # is not a static bound (the flash device is called through function pointers); its
+    # painted high-water mark is in tools/pil-bench.
+    add_test(NAME k64f_image_budget COMMAND ${here}/check_image_budget.sh ${fw} 65536 16384)
+    add_test(NAME k64f_stack_budget
+             COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/stack_usage.py ${CMAKE_BINARY_DIR}
+                     ControlStepINS_3Q16ENS_12NoStageProbeEE3run --budget 2048)
+    set_tests_properties(k64f_image_budget k64f_stack_budget PROPERTIES LABELS target)
     set_tests_properties(k64f_flash_config_unsecured k64f_flash_config_check_rejects_bad_fields
                          k64f_vector_table k64f_stack_overflow_faults k64f_links_no_allocation
                          k64f_image_has_no_floating_point k64f_floating_point_check_rejects_probe
@@ -80,7 +90,7 @@ add_test(NAME qemu_app_loop_idles_without_inputs
 # Math core bit-exact on the Cortex-M4.
 mht_qemu_program(pil_math pil_math_qemu.cpp)
 add_test(NAME pil_math_bit_exact
-         COMMAND ${here}/compare_pil_output.sh 13 ${host_ref_dir}/bin/pil_math_host
+         COMMAND ${here}/compare_pil_output.sh 14 ${host_ref_dir}/bin/pil_math_host
                  $<TARGET_FILE:pil_math>)
 
 # The whole control step bit-exact on the Cortex-M4, over a recorded closed-loop
@@ -91,6 +101,18 @@ add_test(NAME pil_step_bit_exact
                  ${host_ref_dir}/bin/pil_step_host $<TARGET_FILE:pil_step>
                  ${PROJECT_SOURCE_DIR}/host_sim/scenarios/quarter_circle.json
                  ${CMAKE_BINARY_DIR}/pil/quarter_circle 5000)
+# The same with the enhanced follower (the controller choice is one of the input words) and
+# over a fault run (the leader occluded for 2 s).
+add_test(NAME pil_step_enhanced_bit_exact
+         COMMAND ${here}/compare_step_replay.sh ${host_ref_dir}/bin/pil_record_host
+                 ${host_ref_dir}/bin/pil_step_host $<TARGET_FILE:pil_step>
+                 ${PROJECT_SOURCE_DIR}/host_sim/scenarios/quarter_circle.json
+                 ${CMAKE_BINARY_DIR}/pil/quarter_circle_enhanced 5000 --controller enhanced)
+add_test(NAME pil_step_fault_run_bit_exact
+         COMMAND ${here}/compare_step_replay.sh ${host_ref_dir}/bin/pil_record_host
+                 ${host_ref_dir}/bin/pil_step_host $<TARGET_FILE:pil_step>
+                 ${PROJECT_SOURCE_DIR}/host_sim/scenarios/quarter_circle.json
+                 ${CMAKE_BINARY_DIR}/pil/quarter_circle_occlusion 1400 --duration 9 --fault occlusion@5+2)
 
 # The App itself on the Cortex-M4, CAN path included: the frames a closed-loop host run's App
 # received are replayed into the QEMU build through the board's CAN port; every frame it sends
@@ -103,7 +125,8 @@ add_test(NAME pil_app_can_bit_exact
 
 set_tests_properties(qemu_semihosting_exit_status qemu_hal_timing qemu_fault_recorded_across_reset
                      qemu_app_loop_idles_without_inputs pil_math_bit_exact
-                     pil_step_bit_exact pil_app_can_bit_exact PROPERTIES LABELS "target;pil")
+                     pil_step_bit_exact pil_step_enhanced_bit_exact pil_step_fault_run_bit_exact
+                     pil_app_can_bit_exact PROPERTIES LABELS "target;pil")
 
 # The benchmark program of tools/pil-bench. Its figures are reported, not judged; the test
 # only keeps the program producing all of them.
