@@ -89,6 +89,7 @@ void ControlStep<T>::apply(const Params<T>& params) {
     timeouts_.leader = seconds_to_us(params_.timeout.leader);
     timeouts_.command = seconds_to_us(params_.timeout.command);
     timeouts_.stuck = seconds_to_us(params_.stuck.time);
+    timeouts_.following = seconds_to_us(params_.follow.time);
 }
 
 template <class T>

@@ -34,7 +34,7 @@ constexpr const char* mode_name(Mode m) {
 // conventions.hpp), so 0x0105 is "joint FR_wheel stuck".
 enum class FaultFamily : uint16_t {
     None = 0x0000,
-    JointStuck = 0x0100,          // + joint index: commanded, saturated, not moving
+    JointStuck = 0x0100,          // + joint index: driven towards a command, not moving
     EncoderDropout = 0x0200,      // + joint index: feedback for that joint stale or invalid
     JointFeedbackStale = 0x0300,  // the whole joint feedback group stale
     ImuDropout = 0x0400,          // IMU samples stale or invalid

@@ -4,7 +4,8 @@
 //
 // Priority when several hold in one tick (the first is latched):
 //   JointFeedbackStale, EncoderDropout + j (lowest j), ImuDropout, CommandWatchdog,
-//   JointStuck + j (lowest j), InvalidInput (IMU implausible too long).
+//   JointStuck + j (lowest j; the stuck check, then the following error of following_error.hpp),
+//   InvalidInput (IMU implausible too long).
 //
 // Stuck: in the previous tick joint j was commanded to move at |rate| >= stuck.command_rate
 // and driven towards it with at least stuck.voltage, and its measured |rate| is below
@@ -35,6 +36,7 @@ struct InputTimeoutsUs {
     uint32_t leader = 0;
     uint32_t command = 0;
     uint32_t stuck = 0;
+    uint32_t following = 0;  // following_error.hpp: driven this long before it is judged
 };
 
 template <class V>

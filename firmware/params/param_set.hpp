@@ -7,6 +7,7 @@
 #pragma once
 
 #include "firmware/estimation/fault_monitor.hpp"
+#include "firmware/estimation/following_error.hpp"
 #include "firmware/core/step_io.hpp"
 #include "firmware/control/enhanced_follower.hpp"
 #include "firmware/control/joint_pid.hpp"
@@ -76,6 +77,7 @@ struct Params {
     JointPidParams<T> pid{};  // pid.dt is the control period
     TimeoutParams<T> timeout{};
     StuckJointParams<T> stuck{};
+    FollowingErrorParams<T> follow{};  // estimation/following_error.hpp
     ImuPlausibilityParams<T> imu_check{};
     LeaderGateParams<T> gate{};  // in front of the paper's law
 };

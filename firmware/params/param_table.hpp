@@ -122,10 +122,15 @@ inline constexpr int16_t gate_range_rate = 103;
 inline constexpr int16_t gate_bearing_rate = 104;
 inline constexpr int16_t enh_lateral_first = 105;
 inline constexpr int16_t enh_turn_servo_band = 106;
+inline constexpr int16_t follow_open_voltage_leg = 107;
+inline constexpr int16_t follow_open_voltage_wheel = 108;
+inline constexpr int16_t follow_travel = 109;
+inline constexpr int16_t follow_error = 110;
+inline constexpr int16_t follow_time = 111;
 }  // namespace param_id
 
 // The first id no parameter has had yet: the next parameter's.
-inline constexpr int kParamNextId = 107;
+inline constexpr int kParamNextId = 112;
 
 // NOLINTBEGIN(readability-function-size): one row per parameter.
 template <class T>
@@ -344,6 +349,16 @@ inline constexpr ParamField<T> kParamFields[] = {
      num<T>(0.07), num<T>(0.0), num<T>(1.0), "m"},
     {param_id::enh_turn_servo_band, "enh.turn_servo_band", [](Params<T>& p) -> T& { return p.enh.turn_servo_band; },
      num<T>(0.01), num<T>(0.0), num<T>(1.0), "rad/s"},
+    {param_id::follow_open_voltage_leg, "follow.open_voltage_leg", [](Params<T>& p) -> T& { return p.follow.open_voltage_leg; },
+     num<T>(0.45), num<T>(0.05), num<T>(12.0), "V"},
+    {param_id::follow_open_voltage_wheel, "follow.open_voltage_wheel", [](Params<T>& p) -> T& { return p.follow.open_voltage_wheel; },
+     num<T>(0.75), num<T>(0.05), num<T>(12.0), "V"},
+    {param_id::follow_travel, "follow.travel", [](Params<T>& p) -> T& { return p.follow.travel; },
+     num<T>(0.0003), num<T>(5e-05), num<T>(0.1), "rad"},
+    {param_id::follow_error, "follow.error", [](Params<T>& p) -> T& { return p.follow.error; },
+     num<T>(0.003), num<T>(0.0001), num<T>(1.0), "rad"},
+    {param_id::follow_time, "follow.time", [](Params<T>& p) -> T& { return p.follow.time; },
+     num<T>(0.15), num<T>(0.02), num<T>(10.0), "s"},
 };
 // NOLINTEND(readability-function-size)
 
@@ -365,6 +380,7 @@ inline constexpr ParamGroup kParamGroups[] = {
     {"pid", "the joint-rate PID (rate error to voltage)"},
     {"timeout", "staleness of inputs (a stale input is a fault, or LEADER_LOST)"},
     {"stuck", "stuck-joint detection"},
+    {"follow", "following-error detection (a driven joint that does not move)"},
 };
 
 // One per parameter, in the table's order (by group): what `mht_ctl param list` and
@@ -483,6 +499,11 @@ inline constexpr ParamDoc kParamDocs[] = {
     {param_id::stuck_time, 11, "not moving for this long: stuck (FAULT)"},
     {param_id::stuck_command_rate, 11, "smaller rate commands are not judged"},
     {param_id::stuck_voltage, 11, "smaller voltages are not judged"},
+    {param_id::follow_open_voltage_leg, 12, "a hip or knee driven this hard towards its command must move"},
+    {param_id::follow_open_voltage_wheel, 12, "a wheel driven this hard towards its command must move"},
+    {param_id::follow_travel, 12, "measured travel that shows a driven joint moves"},
+    {param_id::follow_error, 12, "commanded travel not followed that latches FAULT (owed at most error / time per second)"},
+    {param_id::follow_time, 12, "driven at least this long before it is judged"},
 };
 
 }  // namespace mht

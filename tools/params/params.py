@@ -15,7 +15,7 @@ the firmware's kDegToRad), or "pi" / "-pi". The default must lie in [min, max].
 """
 
 # The next id a new parameter gets. Ids below it are taken (or retired) for good.
-NEXT_ID = 107
+NEXT_ID = 112
 # Ids of parameters that were removed: never reused.
 RETIRED_IDS = []
 
@@ -173,5 +173,19 @@ GROUPS = [
         (62, "stuck.time", "stuck.time", "0.1", "0.02", "10.0", "s", "not moving for this long: stuck (FAULT)"),
         (96, "stuck.command_rate", "stuck.command_rate", "0.1", "0.01", "10.0", "rad/s", "smaller rate commands are not judged"),
         (97, "stuck.voltage", "stuck.voltage", "2.0", "0.1", "48.0", "V", "smaller voltages are not judged"),
+    ]),
+    # Following error (firmware/estimation/following_error.hpp derives each from the hydraulic
+    # joints' physics): open voltages above the valves' dead-bands (0.3 V legs, <= 0.56 V fitted
+    # wheels) so closed-valve creep is never judged; travel 3 counts of the 16-bit encoder, what
+    # an unloaded leg opened just past open_voltage_leg covers 0.065 s after (0.11 s with the
+    # slowest plausible spool and motor); `time` above that; error ten times travel (moved under
+    # a tenth of what it was asked: the twin's front wheels holding the robot on the ramp at
+    # their relief pressure follow at 10-50 %).
+    ("follow", "following-error detection (a driven joint that does not move)", [
+        (107, "follow.open_voltage_leg", "follow.open_voltage_leg", "0.45", "0.05", "12.0", "V", "a hip or knee driven this hard towards its command must move"),
+        (108, "follow.open_voltage_wheel", "follow.open_voltage_wheel", "0.75", "0.05", "12.0", "V", "a wheel driven this hard towards its command must move"),
+        (109, "follow.travel", "follow.travel", "0.0003", "0.00005", "0.1", "rad", "measured travel that shows a driven joint moves"),
+        (110, "follow.error", "follow.error", "0.003", "0.0001", "1.0", "rad", "commanded travel not followed that latches FAULT (owed at most error / time per second)"),
+        (111, "follow.time", "follow.time", "0.15", "0.02", "10.0", "s", "driven at least this long before it is judged"),
     ]),
 ]

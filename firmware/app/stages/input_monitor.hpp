@@ -3,8 +3,8 @@
 //   - CAN bus-off (StepInputs::bus_off): while off, and for one sensor timeout after, stale
 //     sensors are the bus's doing: no sensor fault, the step holds its mode with zero volts
 //     (bus_hold); the command watchdog alone ends a bus-off that outlasts it.
-//   - Staleness by age, encoder validity, the command watchdog, stuck joints (judged on last
-//     tick's drive), an IMU implausible for longer than its timeout, and an IMU that has never
+//   - Staleness by age, encoder validity, the command watchdog, stuck joints and following
+//     errors (both judged on last tick's drive, both JointStuck + j), an IMU implausible for longer than its timeout, and an IMU that has never
 //     looked like gravity (no attitude): judged only while the step drives the joints or is
 //     asked to start driving them (`monitoring`).
 #pragma once
@@ -15,6 +15,7 @@
 #include "firmware/core/step_io.hpp"
 #include "firmware/core/time_units.hpp"
 #include "firmware/estimation/fault_monitor.hpp"
+#include "firmware/estimation/following_error.hpp"
 
 namespace mht {
 
@@ -50,10 +51,12 @@ public:
         FaultCode f = 0;
         if (!monitoring || h_.bus_hold) {
             stuck_.reset();
+            following_.reset();
             if (monitoring && in.command_age_us > t.command) f = fault_code(FaultFamily::CommandWatchdog);
         } else {
             f = input_fault(in, t, h_.stale_excused);
             if (f == 0) f = stuck_fault(in, p, t);
+            if (f == 0) f = following_fault(in, p, t);
             // An IMU that keeps sending nonsense is as good as silent: the same timeout.
             if (f == 0 && imu_implausible_us_ > t.imu) f = fault_code(FaultFamily::InvalidInput);
             // A fresh IMU whose specific force has never been near g gives no attitude: at
@@ -90,8 +93,15 @@ private:
         return j >= 0 ? fault_code(FaultFamily::JointStuck, j) : FaultCode{0};
     }
 
+    // A driven joint that does not move, whatever its rate (following_error.hpp).
+    FaultCode following_fault(const StepInputs<T>& in, const Params<T>& p, const InputTimeoutsUs& t) {
+        const int j = following_.update(rate_cmd_last_, voltage_last_, in.joints.value.rate, p.follow, t.following);
+        return j >= 0 ? fault_code(FaultFamily::JointStuck, j) : FaultCode{0};
+    }
+
     InputHealth h_{};
     StuckJointDetector<T> stuck_{};
+    FollowingErrorDetector<T> following_{};
     T rate_cmd_last_[kJointCount]{};  // the desired joint rates of the previous tick
     T voltage_last_[kJointCount]{};   // and the voltages that drove them
     uint32_t imu_implausible_us_ = 0;  // consecutive time the IMU sample was implausible
