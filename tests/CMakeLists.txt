@@ -24,7 +24,7 @@ target_include_directories(mht_test_support INTERFACE ${PROJECT_SOURCE_DIR})
 
 foreach(dir firmware/math firmware/robot firmware/control firmware/estimation firmware/can
             firmware/security firmware/params firmware/app firmware/reference hal/k64f
-            host_sim/plant host_sim/sim host_sim/faults host_sim/scenario host_sim/app)
+            host_sim/plant host_sim/sim host_sim/faults host_sim/scenario host_sim/app host_sim/can)
     add_subdirectory(${dir})
 endforeach()
 

@@ -223,7 +223,7 @@ inline constexpr MessageSpec kMessages[kMessageCount] = {
     {"ImuGyro", 0x200, 8, true, false, false, 10, 4, 0, MessageClass::Measurement, 5, 0x0001, 12, 4},
     {"ImuAccel", 0x201, 8, true, false, false, 10, 5, 0, MessageClass::Measurement, 5, 0x0001, 16, 4},
     {"LeaderMeasurement", 0x210, 8, true, false, false, 33, 6, 0, MessageClass::Measurement, 6, 0x0001, 20, 5},
-    {"ModeRequest", 0x300, 3, true, false, true, 0, 7, 0, MessageClass::Operator, 7, 0x0001, 25, 1},
+    {"ModeRequest", 0x300, 3, true, false, true, 0, 7, 0, MessageClass::Operator, 7, 0x001F, 25, 1},
     {"OperatorHeartbeat", 0x301, 2, true, true, true, 100, 8, 0, MessageClass::Operator, 7, 0x0001, 26, 0},
     {"FormationSetpoint", 0x310, 6, true, true, true, 100, 9, 0, MessageClass::Operator, 7, 0x0001, 26, 4},
     {"PostureSetpoint", 0x311, 8, true, true, true, 100, 10, 0, MessageClass::Operator, 7, 0x0001, 30, 4},
@@ -459,7 +459,7 @@ constexpr void unpack(const SignalValues& v, LeaderMeasurementMsg& m) {
     m.age = static_cast<uint8_t>(v.value[4]);
 }
 
-// ModeRequest: Operator mode request, acted on once per accepted frame.
+// ModeRequest: Operator mode request, acted on once per accepted frame. The joint nodes read Reset: it clears their own ESTOP latch.
 struct ModeRequestMsg {
     ::mht::ModeRequest mode{};  // 1, requested mode; Reset clears a latched FAULT or ESTOP
 };

@@ -9,7 +9,7 @@
 // firmware; bus-off@T+D moves no frame either way in [T, T+D) and the firmware's controller
 // says so (hal::can_bus_off); heartbeat-loss silences the operator's frames at the plant node.
 // The plant's actuator nodes zero a leg's voltages 50 ms after its last JointVoltageCmd
-// (PlantNode::expire_voltages).
+// (PlantNode::expire_voltages), and all of them on an ESTOP frame until a Reset request.
 #pragma once
 
 #include <cstdint>

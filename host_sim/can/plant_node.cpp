@@ -122,10 +122,21 @@ void PlantNode::receive(const can::CanFrame& frame, uint32_t now_us) {
     const can::RxResult r = rx_.decode(frame, now_us);
     if (!r.accepted()) return;
     switch (r.kind) {
+        case can::Kind::Estop:
+            estop_ = true;
+            for (Q16& v : outputs_.voltage) v = Q16{};
+            break;
+        case can::Kind::ModeRequest: {
+            can::ModeRequestMsg m;
+            r.read(m);
+            if (m.mode == ModeRequest::Reset) estop_ = false;
+            break;
+        }
         case can::Kind::JointVoltageCmd: {
             can::JointVoltageCmdMsg m;
             r.read(m);
-            for (int k = 0; k < kJointsPerLeg; ++k) outputs_.voltage[r.instance * kJointsPerLeg + k] = m.voltage[k];
+            for (int k = 0; k < kJointsPerLeg; ++k)
+                outputs_.voltage[r.instance * kJointsPerLeg + k] = estop_ ? Q16{} : m.voltage[k];
             voltage_legs_ = static_cast<uint8_t>(voltage_legs_ | (1u << r.instance));
             voltage_rx_us_[r.instance] = now_us;
             break;

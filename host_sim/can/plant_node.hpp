@@ -72,6 +72,13 @@ public:
     static constexpr uint32_t kActuatorTimeoutUs = 50000;
     void expire_voltages(uint32_t now_us);
 
+    // The joint nodes' own ESTOP latch (as the firmware's): an accepted Estop frame sets it and
+    // drops all twelve joints to 0 V at once; while it is set, JointVoltageCmd frames still
+    // count for the tick (lockstep goes on) but drive nothing. Only the operator's Reset
+    // request (ModeRequest Reset, the frame that also clears the firmware's latch) clears it,
+    // so a firmware or bus that keeps sending voltages after an ESTOP moves no joint.
+    bool estop_latched() const { return estop_; }
+
     // Voltages, status and telemetry (joint rate commands included) as last received.
     const StepOutputs<Q16>& outputs() const { return outputs_; }
     const can::RxErrorCounters& rx_errors() const { return rx_.errors(); }
@@ -91,6 +98,7 @@ private:
     int param_queue_size_ = 0, param_queue_sent_ = 0;
     uint32_t voltage_rx_us_[kLegCount]{};
     bool firmware_seen_ = false;
+    bool estop_ = false;
     int bus_off_count_ = 0;
     bool leader_sent_ = false;
     bool operator_last_ = false;

@@ -176,8 +176,9 @@ MESSAGES = [
                      "time from the camera exposure to this frame; 255 = 255 ms or more")]),
 
     # ---- operator -------------------------------------------------------------------------
-    message("ModeRequest", 0x300, 3, "operator", "OPERATOR", ["FW"], None, True,
-            "Operator mode request, acted on once per accepted frame.",
+    message("ModeRequest", 0x300, 3, "operator", "OPERATOR", ["FW"] + ALL_LEGS, None, True,
+            "Operator mode request, acted on once per accepted frame. The joint nodes read "
+            "Reset: it clears their own ESTOP latch.",
             [enum("mode", 16, 8, "ModeRequest", "requested mode; Reset clears a latched "
                   "FAULT or ESTOP")],
             authenticated=True),
