@@ -16,8 +16,16 @@ foreach(src ${sources})
         MHT_SCENARIO_OUT="${CMAKE_CURRENT_BINARY_DIR}/out"
         MHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_dependencies(${name} mht_sim mht_plant mht_fw_host mht_ctl mht_tracker mht_synth_camera)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT 300)
+    # The false-alarm sweep runs 200 mht_sim runs, two at a time (~2 min on two free cores).
+    set(timeout 300)
+    if(name STREQUAL "following_error_sweep_test")
+        set(timeout 900)
+    endif()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT ${timeout})
 endforeach()
+# The sweep takes the scenario and calibration lists from the simulator library, so a new
+# built-in scenario joins it by itself.
+target_link_libraries(following_error_sweep_test PRIVATE mht_sim_core)
 
 # tools/calibrate-twin evaluates the calibration files as they are against the paper's targets
 # (one seed, no search): the tool, NLopt's import and the report it writes.

@@ -125,16 +125,19 @@ TEST(FaultInjection, FrameLossStillSettles) {
     EXPECT_LE(l["max_bearing_error_deg"].get<double>(), 1.5 * c["max_bearing_error_deg"].get<double>());
 }
 
-// Seeds 1-5 for each controller, the same seed with and without outliers. A rejected wild
-// frame is a lost frame, so from the first one the closed loop runs on another noise
-// realisation; behind the enhanced follower the max bearing error is ~1 deg, the noise floor,
-// and one seed's ratio is mostly that realisation (seed 1: 1.44 against 1.08 deg, where the
-// rejected frames changed the state the leader's stop found the follower in; seed 4 clean has
-// 1.51). So the rule is held over the five runs: the worst and the mean max error with
-// outliers are each <= 1.2x those of the clean runs. Each seed's figures are printed.
+// Seeds 1-5 for each controller, each seed paired with itself without outliers. A rejected
+// wild frame is a lost frame, so from the first one the closed loop runs on another noise
+// realisation of the camera, and that is all an outlier may change: a wild frame that reached
+// a law would move it by its own size (tens of cm or deg). So per seed, |max error with
+// outliers - max error clean| <= one sigma of the camera's noise at the formation's 1 m range
+// (sensors/leader_camera.hpp: 1% of range + 1 cm = 2 cm; 0.5 deg): the noise floor. Each
+// seed's figures are printed.
 TEST(FaultInjection, OutliersBarelyMoveEitherController) {
+    constexpr double kRangeD = 1.0;                         // m, quarter_circle's formation range
+    constexpr double kRangeNoiseM = 0.01 * kRangeD + 0.01;  // camera sigma at that range
+    constexpr double kBearingNoiseDeg = 0.5;                // camera sigma
     for (const std::string controller : {"paper", "enhanced"}) {
-        double worst[2][2] = {}, sum[2][2] = {};  // [clean, wild][range, bearing]
+        double worst_delta[2] = {};  // range m, bearing deg
         constexpr int kSeeds = 5;
         for (int seed = 1; seed <= kSeeds; ++seed) {
             const std::string base = "--scenario quarter_circle --controller " + controller +
@@ -142,32 +145,23 @@ TEST(FaultInjection, OutliersBarelyMoveEitherController) {
             const std::string tag = controller + "_" + std::to_string(seed);
             const FaultRun clean = run(base, "fault_outliers_clean_" + tag);
             const FaultRun wild = run(base + " --fault outliers=0.05", "fault_outliers_" + tag);
-            const nlohmann::json* m[2] = {&clean.metrics, &wild.metrics};
-            for (int k = 0; k < 2; ++k) {
-                const double e[2] = {(*m[k])["max_range_error_m"].get<double>(),
-                                     (*m[k])["max_bearing_error_deg"].get<double>()};
-                for (int i = 0; i < 2; ++i) {
-                    worst[k][i] = std::max(worst[k][i], e[i]);
-                    sum[k][i] += e[i];
-                }
-            }
+            const double range[2] = {clean.metrics["max_range_error_m"].get<double>(),
+                                     wild.metrics["max_range_error_m"].get<double>()};
+            const double bearing[2] = {clean.metrics["max_bearing_error_deg"].get<double>(),
+                                       wild.metrics["max_bearing_error_deg"].get<double>()};
             std::printf("outliers=0.05 %s seed %d: max range error %.3f m (clean %.3f), max bearing "
                         "error %.2f deg (clean %.2f)\n",
-                        controller.c_str(), seed, wild.metrics["max_range_error_m"].get<double>(),
-                        clean.metrics["max_range_error_m"].get<double>(),
-                        wild.metrics["max_bearing_error_deg"].get<double>(),
-                        clean.metrics["max_bearing_error_deg"].get<double>());
+                        controller.c_str(), seed, range[1], range[0], bearing[1], bearing[0]);
+            worst_delta[0] = std::max(worst_delta[0], std::abs(range[1] - range[0]));
+            worst_delta[1] = std::max(worst_delta[1], std::abs(bearing[1] - bearing[0]));
+            EXPECT_LE(std::abs(range[1] - range[0]), kRangeNoiseM) << controller << " seed " << seed;
+            EXPECT_LE(std::abs(bearing[1] - bearing[0]), kBearingNoiseDeg) << controller << " seed " << seed;
             EXPECT_TRUE(firmware_faults(wild.metrics).empty())
                 << controller << " seed " << seed << " " << wild.metrics["faults"].dump();
         }
-        std::printf("outliers=0.05 %s, seeds 1-%d: worst %.3f m / %.2f deg (clean %.3f / %.2f), mean "
-                    "%.3f m / %.2f deg (clean %.3f / %.2f)\n",
-                    controller.c_str(), kSeeds, worst[1][0], worst[1][1], worst[0][0], worst[0][1],
-                    sum[1][0] / kSeeds, sum[1][1] / kSeeds, sum[0][0] / kSeeds, sum[0][1] / kSeeds);
-        for (int i = 0; i < 2; ++i) {
-            EXPECT_LE(worst[1][i], 1.2 * worst[0][i]) << controller << (i == 0 ? " range" : " bearing");
-            EXPECT_LE(sum[1][i], 1.2 * sum[0][i]) << controller << (i == 0 ? " range" : " bearing");
-        }
+        std::printf("outliers=0.05 %s, seeds 1-%d: largest paired change %.3f m (bound %.3f), %.2f deg "
+                    "(bound %.2f)\n",
+                    controller.c_str(), kSeeds, worst_delta[0], kRangeNoiseM, worst_delta[1], kBearingNoiseDeg);
     }
 }
 
