@@ -11,7 +11,8 @@
 // that on multiplied by K_P, and by about 2 K_D / (tau + dt) through the derivative: 1e-4 is
 // only 6.5 LSB. So the tolerance is asserted over the envelope the robot uses (ranges <= 4 m,
 // K_P <= 1.2, K_I <= 1 and 2 in wind-up runs, K_D <= 0.1, tau >= 0.05 s, 100 Hz; the paper's
-// manoeuvres use 1-3.5 m). Over a wider domain (8 m, K_P 3, K_D 0.5, tau 0, dt 2-50 ms) the
+// manoeuvres use 1-3.5 m), which a test asserts holds the parameter table's defaults (K_Px
+// 0.989, K_Py 0.2062), and over sequences run on exactly those defaults. Over a wider domain (8 m, K_P 3, K_D 0.5, tau 0, dt 2-50 ms) the
 // test counts the ticks beyond the tolerance and asserts instead that every deviation is
 // within the error propagated from that rounding: no worse than the arithmetic explains.
 //
@@ -31,6 +32,7 @@
 
 #include "firmware/control/leader_follower.hpp"
 #include "firmware/math/q16.hpp"
+#include "firmware/params/params.hpp"
 #include "tests/firmware/reference/reference_models.hpp"
 
 namespace {
@@ -96,7 +98,22 @@ struct Domain {
     double kp_max, ki_max, kd_max;
     double tau_min;      // s, derivative low-pass
     bool vary_dt;        // else the firmware's fixed 100 Hz
+    bool firmware_defaults = false;  // every sequence on the parameter table's defaults
 };
+
+// The parameter table's defaults (tools/params/params.py), as the law sees them.
+mht_ref::LawParams default_law_params() {
+    const mht::LeaderFollowerParams<double> f = mht::default_params<double>().lf;
+    mht_ref::LawParams p;
+    p.kp = {quantise(f.kp_x), quantise(f.kp_y)};
+    p.ki = {quantise(f.ki_x), quantise(f.ki_y)};
+    p.kd = {quantise(f.kd_x), quantise(f.kd_y)};
+    p.dead_zone = {quantise(f.dead_zone_x), quantise(f.dead_zone_y)};
+    p.limit = {quantise(f.max_speed), quantise(f.max_turn_rate)};
+    p.tau = quantise(f.derivative_tau);
+    p.dt = quantise(mht::kControlPeriodS);
+    return p;
+}
 
 Scenario draw_scenario(std::mt19937_64& rng, const Domain& d) {
     Scenario s;
@@ -113,10 +130,12 @@ Scenario draw_scenario(std::mt19937_64& rng, const Domain& d) {
     s.windup = chance(rng, 0.2);
     if (s.windup) p.ki = {quantise(pick(rng, 0.5, 2.0)), quantise(pick(rng, 0.5, 2.0))};
     s.ticks = static_cast<int>(10 + rng() % 71);
+    if (d.firmware_defaults) p = default_law_params();
     return s;
 }
 
 constexpr Domain kEnvelope{4.0, 1.2, 1.0, 0.1, 0.05, false};
+constexpr Domain kDefaults{4.0, 1.2, 1.0, 0.1, 0.05, false, true};
 constexpr Domain kWide{8.0, 3.0, 1.0, 0.5, 0.0, true};
 
 template <class T>
@@ -278,6 +297,35 @@ TEST(LeaderFollowerReference, Q16MatchesEigenModelInTheEnvelope) {
     const Report r = run<Q16>(kSequences, kEnvelope);
     print("Q16", "envelope", r);
     expect_coverage(r);
+    expect_within_tolerance(r);
+}
+
+// The envelope where the strict tolerance is asserted must hold what the robot runs: the
+// parameter table's defaults (a retune beyond it fails here, not silently outside the test).
+TEST(LeaderFollowerReference, TheStrictEnvelopeHoldsTheFirmwareDefaults) {
+    const mht_ref::LawParams p = default_law_params();
+    for (int axis = 0; axis < 2; ++axis) {
+        EXPECT_LE(p.kp(axis), kEnvelope.kp_max) << "axis " << axis;
+        EXPECT_LE(p.ki(axis), kEnvelope.ki_max) << "axis " << axis;
+        EXPECT_LE(p.kd(axis), kEnvelope.kd_max) << "axis " << axis;
+        EXPECT_LE(p.dead_zone(axis), 0.2) << "axis " << axis;  // draw_scenario's widths
+    }
+    EXPECT_GE(p.limit(0), 0.1);
+    EXPECT_LE(p.limit(0), 1.5);
+    EXPECT_GE(p.limit(1), 0.1);
+    EXPECT_LE(p.limit(1), 1.0);
+    EXPECT_GE(p.tau, kEnvelope.tau_min);
+    EXPECT_LE(p.tau, 0.2);
+    EXPECT_EQ(p.dt, quantise(0.01));
+}
+
+// And the defaults themselves, not only random gains around them, meet the tolerance.
+TEST(LeaderFollowerReference, Q16MatchesEigenModelOnTheFirmwareDefaults) {
+    const Report r = run<Q16>(kSequences, kDefaults);
+    print("Q16", "defaults", r);
+    EXPECT_GT(r.saturated_v, r.ticks / 100);
+    EXPECT_GT(r.dead_zone, r.ticks / 1000);
+    EXPECT_EQ(r.bad_sign_switch, 0);
     expect_within_tolerance(r);
 }
 

@@ -1,5 +1,5 @@
-// Sensors: the camera's rate, latency, noise and pan limit; encoder quantisation; IMU bias and
-// noise; and --seed repeatability (one stream per sensor).
+// Sensors: the camera's rate, latency, noise and pan limit; encoder quantisation; and --seed
+// repeatability (one stream per sensor). The IMU's noise model: imu_noise_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -103,20 +103,6 @@ TEST(Seed, SameSeedSameNoiseOtherSeedOtherNoise) {
     };
     EXPECT_EQ(draws(42), draws(42));
     EXPECT_NE(draws(42), draws(43));
-}
-
-TEST(Imu, BiasIsConstantNoiseIsWhite) {
-    ImuSensor imu(3);
-    const ImuTruth still{{0, 0, 0}, {0, 0, 9.81}};
-    const int n = 20000;
-    double mean = 0, var = 0;
-    std::vector<double> x(n);
-    for (int i = 0; i < n; ++i) mean += (x[static_cast<size_t>(i)] = imu.measure(still).gyro_radps[2]);
-    mean /= n;
-    for (double v : x) var += (v - mean) * (v - mean);
-    const ImuNoiseParams p;
-    EXPECT_NEAR(std::sqrt(var / n), p.gyro_noise_radps, 0.1 * p.gyro_noise_radps);
-    EXPECT_LT(std::abs(mean), 5 * p.gyro_bias_sigma_radps);
 }
 
 TEST(JointEncoders, QuantiseAnglesAndDifferenceRates) {
