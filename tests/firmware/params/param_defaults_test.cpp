@@ -133,6 +133,11 @@ constexpr Before kBefore[] = {
     {104, "gate.bearing_rate", "rad/s", 2, 0, 100, 131072, 0, 6553600},
     {105, "enh.lateral_first", "m", 0.070000000000000007, 0, 1, 4588, 0, 65536},
     {106, "enh.turn_servo_band", "rad/s", 0.01, 0, 1, 655, 0, 65536},
+    {107, "follow.open_voltage_leg", "V", 0.45000000000000001, 0.050000000000000003, 12, 29491, 3277, 786432},
+    {108, "follow.open_voltage_wheel", "V", 0.75, 0.050000000000000003, 12, 49152, 3277, 786432},
+    {109, "follow.travel", "rad", 0.00029999999999999997, 5.0000000000000002e-05, 0.10000000000000001, 20, 3, 6554},
+    {110, "follow.error", "rad", 0.0030000000000000001, 0.0001, 1, 197, 7, 65536},
+    {111, "follow.time", "s", 0.14999999999999999, 0.02, 10, 9830, 1311, 655360},
 };
 // clang-format on
 
@@ -166,7 +171,7 @@ TEST(ParamDefaults, DefaultParamsCarryTheTableDefaults) {
 
 TEST(ParamDefaults, NoParameterWasDroppedAndNewOnesTakeNewIds) {
     constexpr int kBeforeCount = static_cast<int>(sizeof(kBefore) / sizeof(kBefore[0]));
-    EXPECT_EQ(kBeforeCount, 107);
+    EXPECT_EQ(kBeforeCount, 112);
     EXPECT_GE(mht::kParamFieldCount<Q16>, kBeforeCount);
     EXPECT_GE(mht::kParamNextId, kBeforeCount);
     for (const mht::ParamField<Q16>& f : mht::kParamFields<Q16>) {
