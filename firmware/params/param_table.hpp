@@ -124,10 +124,15 @@ inline constexpr int16_t enh_lateral_first = 105;
 inline constexpr int16_t enh_turn_servo_band = 106;
 inline constexpr int16_t guard_stop_range = 107;
 inline constexpr int16_t guard_brake = 108;
+inline constexpr int16_t follow_open_voltage_leg = 109;
+inline constexpr int16_t follow_open_voltage_wheel = 110;
+inline constexpr int16_t follow_travel = 111;
+inline constexpr int16_t follow_error = 112;
+inline constexpr int16_t follow_time = 113;
 }  // namespace param_id
 
 // The first id no parameter has had yet: the next parameter's.
-inline constexpr int kParamNextId = 109;
+inline constexpr int kParamNextId = 114;
 
 // NOLINTBEGIN(readability-function-size): one row per parameter.
 template <class T>
@@ -350,6 +355,16 @@ inline constexpr ParamField<T> kParamFields[] = {
      num<T>(0.75), num<T>(0.0), num<T>(20.0), "m"},
     {param_id::guard_brake, "guard.brake", [](Params<T>& p) -> T& { return p.guard.brake; },
      num<T>(1.0), num<T>(0.01), num<T>(10.0), "m/s^2"},
+    {param_id::follow_open_voltage_leg, "follow.open_voltage_leg", [](Params<T>& p) -> T& { return p.follow.open_voltage_leg; },
+     num<T>(0.45), num<T>(0.05), num<T>(12.0), "V"},
+    {param_id::follow_open_voltage_wheel, "follow.open_voltage_wheel", [](Params<T>& p) -> T& { return p.follow.open_voltage_wheel; },
+     num<T>(0.75), num<T>(0.05), num<T>(12.0), "V"},
+    {param_id::follow_travel, "follow.travel", [](Params<T>& p) -> T& { return p.follow.travel; },
+     num<T>(0.0003), num<T>(5e-05), num<T>(0.1), "rad"},
+    {param_id::follow_error, "follow.error", [](Params<T>& p) -> T& { return p.follow.error; },
+     num<T>(0.003), num<T>(0.0001), num<T>(1.0), "rad"},
+    {param_id::follow_time, "follow.time", [](Params<T>& p) -> T& { return p.follow.time; },
+     num<T>(0.15), num<T>(0.02), num<T>(10.0), "s"},
 };
 // NOLINTEND(readability-function-size)
 
@@ -372,6 +387,7 @@ inline constexpr ParamGroup kParamGroups[] = {
     {"pid", "the joint-rate PID (rate error to voltage)"},
     {"timeout", "staleness of inputs (a stale input is a fault, or LEADER_LOST)"},
     {"stuck", "stuck-joint detection"},
+    {"follow", "following-error detection (a driven joint that does not move)"},
 };
 
 // One per parameter, in the table's order (by group): what `mht_ctl param list` and
@@ -492,6 +508,11 @@ inline constexpr ParamDoc kParamDocs[] = {
     {param_id::stuck_time, 12, "not moving for this long: stuck (FAULT)"},
     {param_id::stuck_command_rate, 12, "smaller rate commands are not judged"},
     {param_id::stuck_voltage, 12, "smaller voltages are not judged"},
+    {param_id::follow_open_voltage_leg, 13, "a hip or knee driven this hard towards its command must move"},
+    {param_id::follow_open_voltage_wheel, 13, "a wheel driven this hard towards its command must move"},
+    {param_id::follow_travel, 13, "measured travel that shows a driven joint moves"},
+    {param_id::follow_error, 13, "commanded travel not followed that latches FAULT (owed at most error / time per second)"},
+    {param_id::follow_time, 13, "driven at least this long before it is judged"},
 };
 
 }  // namespace mht
