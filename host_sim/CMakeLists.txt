@@ -36,6 +36,7 @@ add_library(mht_sim_core STATIC
     plant/chassis_contact.cpp
     plant/skid_steer_plant.cpp
     plant/height_field.cpp
+    plant/height_map.cpp
     plant/terrain_distance.cpp
     plant/ground_truth.cpp
     plant/kinematic_ground_truth.cpp
@@ -57,6 +58,9 @@ add_library(mht_sim_core STATIC
     faults/leader_fault_filter.cpp
     faults/frame_loss.cpp)
 target_include_directories(mht_sim_core PUBLIC ${PROJECT_SOURCE_DIR})
+# The built-in scenarios' height maps stay CSV files in the source tree.
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp PROPERTIES
+    COMPILE_DEFINITIONS "MHT_BUILTIN_SCENARIO_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/scenarios\"")
 target_link_libraries(mht_sim_core PUBLIC mht_firmware Eigen3::Eigen nlohmann_json::nlohmann_json
                                    PRIVATE mht_host_warnings)
 

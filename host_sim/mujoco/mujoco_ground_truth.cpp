@@ -11,7 +11,7 @@
 #include <cmath>
 
 #include "host_sim/mujoco/mujoco_plant.hpp"
-#include "host_sim/plant/height_field.hpp"
+#include "host_sim/plant/height_map.hpp"
 
 namespace mht::mujoco {
 
@@ -24,7 +24,8 @@ Vec3 cross(const Vec3& a, const Vec3& b) {
 void MujocoPlant::sample_slip() {
     const mjModel* m = model_.get();
     const mjData* d = data_.get();
-    const mht::sim::ProfileHeightField field(terrain_);
+    const mht::sim::TerrainField terrain(terrain_);
+    const mht::sim::HeightField& field = terrain.get();
     std::array<double, 2 * kLegCount>& sample = slip_ring_[static_cast<size_t>(slip_next_)];
     for (size_t leg = 0; leg < static_cast<size_t>(kLegCount); ++leg) {
         const int body = wheel_body_[leg];
@@ -52,7 +53,8 @@ void MujocoPlant::sample_slip() {
 mht::sim::GroundTruth MujocoPlant::ground_truth() const {
     require_usable();
     const mjData* d = data_.get();
-    const mht::sim::ProfileHeightField field(terrain_);
+    const mht::sim::TerrainField terrain(terrain_);
+    const mht::sim::HeightField& field = terrain.get();
     mht::sim::GroundTruth t;
     const mjtNum* c = d->xpos + 3 * chassis_body_;
     t.centre_world = {c[0], c[1], c[2]};

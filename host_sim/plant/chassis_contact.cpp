@@ -34,7 +34,7 @@ ContactFit fit_chassis(const TerrainProfile& terrain, double r, double x, double
         for (int i = 0; i < 4; ++i) {
             const Vec3& p = wheels[static_cast<size_t>(i)];
             const Vec3 w = chassis_to_world(p, x, y, heading, a);
-            const WheelSupport s = terrain.support(w.x, r);
+            const WheelSupport s = terrain.support(w.x, w.y, heading, r);
             fit.wheel_world[static_cast<size_t>(i)] = w;
             fit.support[static_cast<size_t>(i)] = s;
             residual(i) = w.z - s.centre_z_m;

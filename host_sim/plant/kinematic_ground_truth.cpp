@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "host_sim/plant/height_field.hpp"
+#include "host_sim/plant/height_map.hpp"
 #include "host_sim/plant/leg_kinematics.hpp"
 #include "host_sim/plant/terrain_distance.hpp"
 
@@ -11,7 +11,8 @@ namespace mht::sim {
 GroundTruth kinematic_ground_truth(const SkidSteerPlant& plant) {
     const PlantState& s = plant.state();
     const RobotGeometry& g = plant.geometry();
-    const ProfileHeightField field(plant.terrain());
+    const TerrainField terrain(plant.terrain());
+    const HeightField& field = terrain.get();
     GroundTruth t;
     t.centre_world = {s.x_m, s.y_m, s.attitude.height_m};
     const TerrainFoot foot = field.nearest_point(t.centre_world);

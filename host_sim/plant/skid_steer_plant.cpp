@@ -196,8 +196,9 @@ void SkidSteerPlant::refit(double dt) {
     const ContactFit fit = fit_chassis(terrain_, geometry_.wheel_radius_m, s.x_m, s.y_m,
                                        s.heading_rad, wheel_centres_chassis(), before);
     s.attitude = fit.attitude;
-    // The terrain slopes along world X; a wheel heading elsewhere climbs only part of it.
-    const double along = std::cos(s.heading_rad);
+    // A profile slopes along world X; a wheel heading elsewhere climbs only part of it. A map's
+    // contact angle is already along the heading.
+    const double along = terrain_.map() ? 1.0 : std::cos(s.heading_rad);
     for (size_t i = 0; i < static_cast<size_t>(kLegCount); ++i) {
         s.wheel_slope_rad[i] = fit.support[i].slope_rad == 0.0 ? 0.0 : std::atan(std::tan(fit.support[i].slope_rad) * along);
         slope_cos_[i] = std::cos(s.wheel_slope_rad[i]);

@@ -1,5 +1,7 @@
 #include "host_sim/plant/terrain.hpp"
 
+#include "host_sim/plant/height_map.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -16,7 +18,22 @@ TerrainProfile TerrainProfile::ramp(double foot_x_m, double slope_deg, double le
     return TerrainProfile({{foot_x_m, 0.0}, {top_x, top_z}});
 }
 
+TerrainProfile TerrainProfile::from_map(std::shared_ptr<const HeightMap> map) {
+    TerrainProfile t;
+    t.map_ = std::move(map);
+    return t;
+}
+
+double TerrainProfile::height_at(double x, double y) const {
+    return map_ ? map_->height_at(x, y) : height_at(x);
+}
+
+WheelSupport TerrainProfile::support(double x, double y, double heading, double r) const {
+    return map_ ? map_->support(x, y, heading, r) : support(x, r);
+}
+
 double TerrainProfile::height_at(double x) const {
+    if (map_) return map_->height_at(x, 0.0);
     if (vertices_.empty()) return 0.0;
     if (x <= vertices_.front().x_m) return vertices_.front().z_m;
     if (x >= vertices_.back().x_m) return vertices_.back().z_m;
@@ -43,6 +60,7 @@ bool rest_on_line(double xc, double r, double x0, double z0, double slope, doubl
 }  // namespace
 
 WheelSupport TerrainProfile::support(double xc, double r) const {
+    if (map_) return map_->support(xc, 0.0, 0.0, r);
     if (vertices_.empty()) return {r, 0.0};
     WheelSupport best{-1e300, 0.0};
     WheelSupport candidate{};

@@ -26,8 +26,10 @@ struct Scenario {
     LeaderPath leader;
 };
 
-// Parses scenario JSON. `source` names the file in error messages. Throws InputError.
+// Parses scenario JSON. `source` names the file in error messages; a height map's `file` is
+// read relative to base_dir (the form without it: source's folder). Throws InputError.
 Scenario parse_scenario(const std::string& text, const std::string& source);
+Scenario parse_scenario(const std::string& text, const std::string& source, const std::string& base_dir);
 // Reads and parses a file. Throws InputError (also when the file cannot be read).
 Scenario load_scenario_file(const std::string& path);
 

@@ -1,11 +1,14 @@
 // Scenario JSON -> Scenario, with errors that name file, line and field.
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
 #include <sstream>
 
+#include "host_sim/plant/height_map.hpp"
 #include "host_sim/scenario/input_error.hpp"
 #include "host_sim/scenario/json_locate.hpp"
 #include "host_sim/scenario/scenario.hpp"
@@ -91,7 +94,30 @@ PostureSpec read_posture(const FieldReader& r, const json& setup) {
             r.positive(p, at, "height_m"), r.positive(p, at, "wheel_separation_m")};
 }
 
-TerrainProfile read_terrain(const FieldReader& r, const json& doc) {
+// A height map: `file` relative to the scenario file's folder (base_dir).
+TerrainProfile read_heightmap(const FieldReader& r, const json& t, const std::string& base_dir) {
+    r.only(t, "/terrain", {"type", "file", "cell_m", "origin_m"});
+    const std::string file = r.string(t, "/terrain", "file");
+    if (file.empty()) r.fail("/terrain/file", "must name a CSV file");
+    const double cell = r.positive(t, "/terrain", "cell_m");
+    if (!t.contains("origin_m")) r.fail("/terrain/origin_m", "missing");
+    const json& o = t.at("origin_m");
+    if (!o.is_array() || o.size() != 2 || !o[0].is_number() || !o[1].is_number() ||
+        !std::isfinite(o[0].get<double>()) || !std::isfinite(o[1].get<double>()))
+        r.fail("/terrain/origin_m", "expected [x0, y0], two finite numbers in m");
+    const std::filesystem::path path = std::filesystem::path(file).is_absolute()
+                                           ? std::filesystem::path(file)
+                                           : std::filesystem::path(base_dir) / file;
+    {
+        std::ifstream probe(path);
+        if (!probe) r.fail("/terrain/file", "height map '" + path.lexically_normal().string() + "' cannot be read");
+    }
+    auto map = std::make_shared<const HeightMap>(load_height_csv(path.lexically_normal().string(), "/terrain/file"),
+                                                 cell, o[0].get<double>(), o[1].get<double>());
+    return TerrainProfile::from_map(std::move(map));
+}
+
+TerrainProfile read_terrain(const FieldReader& r, const json& doc, const std::string& base_dir) {
     if (!doc.contains("terrain")) return TerrainProfile::flat();
     const json& t = r.object(doc, "", "terrain");
     const std::string type = r.string(t, "/terrain", "type");
@@ -121,7 +147,8 @@ TerrainProfile read_terrain(const FieldReader& r, const json& doc) {
         }
         return TerrainProfile(out);
     }
-    r.fail("/terrain/type", "unknown terrain type '" + type + "' (flat, ramp, profile)");
+    if (type == "heightmap") return read_heightmap(r, t, base_dir);
+    r.fail("/terrain/type", "unknown terrain type '" + type + "' (flat, ramp, profile, heightmap)");
 }
 
 LeaderPath read_leader(const FieldReader& r, const json& doc) {
@@ -185,6 +212,10 @@ LeaderPath read_leader(const FieldReader& r, const json& doc) {
 }  // namespace
 
 Scenario parse_scenario(const std::string& text, const std::string& source) {
+    return parse_scenario(text, source, std::filesystem::path(source).parent_path().string());
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& source, const std::string& base_dir) {
     json doc;
     try {
         doc = json::parse(text);
@@ -210,7 +241,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
     s.bearing_d_rad = r.number(f, "/formation", "bearing_deg") * kDeg;
     s.turn_override = r.boolean_or(doc, "", "turn_override", false);
     s.duration_s = r.positive(doc, "", "duration_s");
-    s.terrain = read_terrain(r, doc);
+    s.terrain = read_terrain(r, doc, base_dir);
     s.leader = read_leader(r, doc);
     return s;
 }
