@@ -78,7 +78,9 @@ TEST(MujocoErrors, BadNumbersInTheStateAreReportedNotSilentlyReset) {
 // A calibration whose open-loop turn target no drive meets on this contact (a file's values are
 // only bounded one by one) is refused with a message naming the calibration, so mht_sim exits 2.
 TEST(MujocoErrors, AnUnreachableTurnTargetIsAClearError) {
-    for (const double turn_dps : {400.0, 45.0}) {  // beyond the no-load rate; beyond what MuJoCo turns
+    // Beyond the wheels' no-load rate (the drive is solved in closed form for the twin's tyre law,
+    // so any turn below it has a stall torque; 45 deg/s, once beyond MuJoCo's Coulomb skid, is not).
+    for (const double turn_dps : {400.0, 1000.0}) {
         PlantCalibration base = physical_calibration();
         base.target_turn_rate_radps = turn_dps * M_PI / 180.0;
         const std::string what = message_of([&] { mujoco_calibration(base); });

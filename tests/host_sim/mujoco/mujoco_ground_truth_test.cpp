@@ -69,9 +69,12 @@ TEST(MujocoGroundTruth, DrivingStraightTheWheelsBarelySlip) {
     }
 }
 
-TEST(MujocoGroundTruth, ABrakedWheelSlidesAtItsCentresSpeed) {
-    // Three wheels driven, the rear-left one's valve closed (it holds against its load): it is
-    // dragged along, its contact sliding forward at nearly its centre's speed.
+TEST(MujocoGroundTruth, ABrakedWheelDraggedByTheOthersTurnsThroughItsRelief) {
+    // Three wheels driven, the rear-left one's valve closed: it is dragged along. Its motor's
+    // relief (the stall torque, 2.25 N m on MuJoCo's tyre-law drive fit) is below what the tread
+    // carries (mu_long N r_w = 0.8 x 98 N x 0.10 m, about 7.8 N m), so the closed motor gives way at its relief and the
+    // wheel rolls with little slip instead of sliding; the truth must read that slip, whatever it
+    // is, from the contact and not from the body velocities.
     MujocoPlant plant = make(TerrainProfile::flat(), kSteeringPosture);
     JointArray volts = wheel_volts(kFullVolts, kFullVolts);
     volts[static_cast<size_t>(joint_index(Leg::RL, JointKind::Wheel))] = 0.0;
@@ -102,7 +105,8 @@ TEST(MujocoGroundTruth, ABrakedWheelSlidesAtItsCentresSpeed) {
     // themselves, one step later; the dragged wheel's contact chatters (+-0.06 m/s at ~100 Hz),
     // so the windows' one-step offset shows. 1.5% of the sliding speed.
     EXPECT_NEAR(braked.slip_long_mps, expected, 0.015 * centre_speed);
-    EXPECT_GT(braked.slip_long_mps, 0.8 * centre_speed) << "the closed valve holds the wheel: it mostly slides";
+    EXPECT_GT(rolling, 0.8 * centre_speed) << "the relief gives way: the dragged wheel mostly rolls";
+    EXPECT_LT(std::abs(braked.slip_long_mps), 0.2 * centre_speed) << "the tread holds below mu N";
 }
 
 TEST(MujocoGroundTruth, TurningInPlaceSlidesFrontAndRearWheelsSidewaysOppositely) {
