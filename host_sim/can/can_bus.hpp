@@ -3,6 +3,8 @@
 // (memory_bus.hpp) for the in-process run, so both move the same frames through the same codec.
 #pragma once
 
+#include <cstdint>
+
 #include "firmware/can/can_frame.hpp"
 
 namespace mht::hostcan {
@@ -18,6 +20,10 @@ public:
     // The controller's bus-off state as last seen by receive() (a bus without error
     // reporting is never off).
     virtual bool bus_off() const { return false; }
+    // How long before the last receive() returned its frame that frame reached the host (the
+    // kernel's receive stamp for SocketCAN), so a reader that stalls between two frames still
+    // sees the time between their arrivals; 0 where frames carry no stamp.
+    virtual uint32_t last_frame_age_us() const { return 0; }
 };
 
 }  // namespace mht::hostcan

@@ -3,16 +3,33 @@
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
+#include <linux/sockios.h>
 #include <net/if.h>
 #include <poll.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <sys/time.h>
+
 #include <cerrno>
 #include <cstring>
+#include <ctime>
 
 namespace mht::hostcan {
+
+namespace {
+// How long ago the kernel received the frame just read (SIOCGSTAMP, CLOCK_REALTIME); 0 when the
+// stamp is not available or lies in the future (a clock step).
+uint32_t receive_age_us(int fd) {
+    timeval stamp{};
+    if (::ioctl(fd, SIOCGSTAMP, &stamp) < 0) return 0;
+    timespec now{};
+    ::clock_gettime(CLOCK_REALTIME, &now);
+    const int64_t age = (int64_t{now.tv_sec} - stamp.tv_sec) * 1000000 + (now.tv_nsec / 1000 - stamp.tv_usec);
+    return age > 0 && age < int64_t{1000000000} ? static_cast<uint32_t>(age) : 0;
+}
+}  // namespace
 
 SocketCanBus::SocketCanBus(const std::string& iface) : iface_(iface) {
     fd_ = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
@@ -76,6 +93,7 @@ bool SocketCanBus::receive(can::CanFrame& frame, int timeout_ms) {
         }
         if (n == static_cast<ssize_t>(sizeof f)) {
             bus_off_ = false;  // traffic: the controller is back on the bus
+            last_age_us_ = receive_age_us(fd_);
             frame.id = f.can_id & CAN_SFF_MASK;
             frame.dlc = f.can_dlc;
             std::memcpy(frame.data, f.data, 8);

@@ -27,6 +27,8 @@ public:
     // and from traffic: any data frame received means the controller is back on the bus
     // (automatic restart, `ip link set can0 type can restart-ms N`, reports no error frame).
     bool bus_off() const override { return bus_off_; }
+    // From SIOCGSTAMP after each read: now less the kernel's receive stamp (both CLOCK_REALTIME).
+    uint32_t last_frame_age_us() const override { return last_age_us_; }
     const std::string& iface() const { return iface_; }
     uint32_t bus_off_events() const { return bus_off_events_; }
 
@@ -35,6 +37,7 @@ private:
     int fd_ = -1;
     bool bus_off_ = false;
     uint32_t bus_off_events_ = 0;
+    uint32_t last_age_us_ = 0;
 };
 
 }  // namespace mht::hostcan

@@ -4,8 +4,8 @@
 // Lockstep: now_us() is tick x 10 ms; wait_for_tick() takes frames until the plant's tick
 // marker (ImuAccel, sent last of a tick's sensor frames) has arrived, so the step runs exactly
 // once per plant step. Real time: now_us() is the monotonic clock; wait_for_tick() takes
-// frames until the next 10 ms boundary. In both, frames are stamped with now_us() at receipt
-// and handed to the App in order by can_receive().
+// frames until the next 10 ms boundary. Frames are stamped with now_us() at receipt (real time:
+// less their age since the kernel received them) and handed to the App in order by can_receive().
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -70,7 +70,11 @@ bool take(int timeout_ms) {
     can::CanFrame f;
     if (!bus().receive(f, timeout_ms)) return false;
     if (f.id == can::can_id::ImuAccel) g_tick_marker = true;
-    g_rx.push_back({f, hal::now_us()});
+    // Real time: stamped at the kernel's arrival time, as the K64F's FIFO would be drained in
+    // order, so a stall of this process between a command and its tag does not age the pair
+    // apart (the gate drops a command whose tag is 20 ms late). Lockstep: the tick's time.
+    const uint32_t age = g_config.clock == Clock::Lockstep ? 0 : bus().last_frame_age_us();
+    g_rx.push_back({f, hal::now_us() - age});
     return true;
 }
 

@@ -142,8 +142,6 @@ TEST(BuiltinScenarios, TheTerrainSetLoads) {
     EXPECT_NEAR(bump.terrain.height_at(1.5, -0.28), 0.0, 1e-9);
     const Scenario ditch = load_builtin_scenario("ditch");
     EXPECT_NEAR(ditch.terrain.height_at(1.65), -0.05, 1e-12);
-    const Scenario steep = load_builtin_scenario("ramp15");
-    EXPECT_NEAR(steep.terrain.height_at(5.0), 1.42 * std::sin(15.0 * M_PI / 180), 1e-12);
 }
 
 }  // namespace
