@@ -14,7 +14,9 @@ uint32_t clamp_counter_field(uint32_t v) { return v > 0x7FFFFFFFu ? 0x7FFFFFFFu 
 
 void ParamService::queue(const Request& r) {
     int& used = r.kind == Kind::Read ? reads_ : r.kind == Kind::Write ? writes_ : saves_;
-    const int limit = r.kind == Kind::Read ? kMaxPendingReads : r.kind == Kind::Write ? kMaxPendingWrites : kMaxPendingSaves;
+    int limit = kMaxPendingSaves;
+    if (r.kind == Kind::Read) limit = kMaxPendingReads;
+    if (r.kind == Kind::Write) limit = kMaxPendingWrites;
     // A read also needs its read-back's room (writes are applied without one).
     const bool full = used >= limit || (r.kind == Kind::Read && reads_ + writes_ >= kMaxPendingReadbacks);
     if (full) {  // the operator retries

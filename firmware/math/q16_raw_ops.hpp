@@ -36,12 +36,12 @@ constexpr int32_t mul_portable(int32_t a, int32_t b) {
 
 #if MHT_Q16_ARM_DSP
 inline int32_t add_dsp(int32_t a, int32_t b) {
-    int32_t r;
+    int32_t r = 0;  // written by the asm
     __asm__("qadd %0, %1, %2" : "=r"(r) : "r"(a), "r"(b));
     return r;
 }
 inline int32_t sub_dsp(int32_t a, int32_t b) {
-    int32_t r;
+    int32_t r = 0;  // written by the asm
     __asm__("qsub %0, %1, %2" : "=r"(r) : "r"(a), "r"(b));
     return r;
 }
@@ -50,9 +50,9 @@ inline int32_t sub_dsp(int32_t a, int32_t b) {
 // (hi == r >> 16, one compare with a shifted operand); otherwise the rail of p's sign,
 // INT32_MAX ^ (hi >> 31). Seven instructions on the path that fits.
 inline int32_t mul_dsp(int32_t a, int32_t b) {
-    uint32_t lo;
-    int32_t hi;
-    int32_t r;
+    uint32_t lo = 0;  // the three are written by the asm
+    int32_t hi = 0;
+    int32_t r = 0;
     __asm__("smull %0, %1, %3, %4\n\t"
             "adds %0, %0, #0x8000\n\t"
             "adc %1, %1, #0\n\t"
@@ -61,7 +61,7 @@ inline int32_t mul_dsp(int32_t a, int32_t b) {
             : "=&r"(lo), "=&r"(hi), "=&r"(r)
             : "r"(a), "r"(b)
             : "cc");
-    if (__builtin_expect(hi != (r >> 16), 0)) return INT32_MAX ^ (hi >> 31);
+    if (__builtin_expect(static_cast<long>(hi != (r >> 16)), 0L) != 0L) return INT32_MAX ^ (hi >> 31);
     return r;
 }
 #endif
