@@ -1,5 +1,7 @@
 #include "host_sim/mujoco/hydraulic_joint.hpp"
 
+#include "host_sim/plant/illinois_root.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -16,25 +18,7 @@ double solve_pressure(const mht::sim::HydraulicParams& h, double opening, double
     double fa = residual(a), fb = residual(b);
     if (fb <= 0.0) return 1.0;
     if (fa >= 0.0) return -1.0;
-    int side = 0;
-    double p = 0.0;
-    for (int i = 0; i < 60; ++i) {
-        p = (a * fb - b * fa) / (fb - fa);
-        const double fp = residual(p);
-        if (std::abs(fp) < 1e-10 * tau || b - a < 1e-14) break;
-        if (fp < 0.0) {
-            a = p;
-            fa = fp;
-            if (side == -1) fb *= 0.5;
-            side = -1;
-        } else {
-            b = p;
-            fb = fp;
-            if (side == 1) fa *= 0.5;
-            side = 1;
-        }
-    }
-    return p;
+    return mht::sim::illinois_root(residual, a, b, fa, fb, 1e-10 * tau);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "host_sim/plant/hydraulic_actuator.hpp"
+#include "host_sim/plant/illinois_root.hpp"
 
 namespace mht::sim {
 
@@ -38,24 +39,7 @@ WheelDriveStep step_wheel_drive(const HydraulicParams& h, double opening, double
         const double p = fb >= 0.0 ? 1.0 : -1.0;
         return {rate_old + dt * (p * tau_stall - tau_ext(rate_old)) / inertia, p};
     }
-    int side = 0;
-    double p = 0.0;
-    for (int i = 0; i < 60; ++i) {
-        p = (a * fb - b * fa) / (fb - fa);
-        const double fp = residual(p);
-        if (std::abs(fp) < 1e-10 * tau_stall || b - a < 1e-14) break;
-        if (fp > 0.0) {
-            a = p;
-            fa = fp;
-            if (side == -1) fb *= 0.5;
-            side = -1;
-        } else {
-            b = p;
-            fb = fp;
-            if (side == 1) fa *= 0.5;
-            side = 1;
-        }
-    }
+    const double p = illinois_root(residual, a, b, fa, fb, 1e-10 * tau_stall);
     return {hydraulic_rate(h, opening, p), p};
 }
 

@@ -149,21 +149,24 @@ constexpr Before kAdded[] = {
 };
 // clang-format on
 
+// The field with b's id has b's name, unit, range and default, bit for bit in Q16 and double.
+void expect_row(const Before& b) {
+    const mht::ParamField<Q16>* q = mht::param_by_id<Q16>(b.id);
+    const mht::ParamField<double>* d = mht::param_by_id<double>(b.id);
+    ASSERT_NE(q, nullptr) << b.name;
+    ASSERT_NE(d, nullptr) << b.name;
+    EXPECT_STREQ(q->name, b.name);
+    EXPECT_STREQ(q->unit, b.unit) << b.name;
+    EXPECT_EQ(q->default_value.raw(), b.default_raw) << b.name;
+    EXPECT_EQ(q->min.raw(), b.min_raw) << b.name;
+    EXPECT_EQ(q->max.raw(), b.max_raw) << b.name;
+    EXPECT_EQ(std::memcmp(&d->default_value, &b.default_value, sizeof(double)), 0) << b.name;
+    EXPECT_EQ(std::memcmp(&d->min, &b.min, sizeof(double)), 0) << b.name;
+    EXPECT_EQ(std::memcmp(&d->max, &b.max, sizeof(double)), 0) << b.name;
+}
+
 TEST(ParamDefaults, EveryIdKeepsItsNameUnitRangeAndDefaultBitForBit) {
-    for (const Before& b : kBefore) {
-        const mht::ParamField<Q16>* q = mht::param_by_id<Q16>(b.id);
-        const mht::ParamField<double>* d = mht::param_by_id<double>(b.id);
-        ASSERT_NE(q, nullptr) << b.name;
-        ASSERT_NE(d, nullptr) << b.name;
-        EXPECT_STREQ(q->name, b.name);
-        EXPECT_STREQ(q->unit, b.unit) << b.name;
-        EXPECT_EQ(q->default_value.raw(), b.default_raw) << b.name;
-        EXPECT_EQ(q->min.raw(), b.min_raw) << b.name;
-        EXPECT_EQ(q->max.raw(), b.max_raw) << b.name;
-        EXPECT_EQ(std::memcmp(&d->default_value, &b.default_value, sizeof(double)), 0) << b.name;
-        EXPECT_EQ(std::memcmp(&d->min, &b.min, sizeof(double)), 0) << b.name;
-        EXPECT_EQ(std::memcmp(&d->max, &b.max, sizeof(double)), 0) << b.name;
-    }
+    for (const Before& b : kBefore) expect_row(b);
 }
 
 TEST(ParamDefaults, DefaultParamsCarryTheTableDefaults) {
@@ -178,18 +181,7 @@ TEST(ParamDefaults, DefaultParamsCarryTheTableDefaults) {
 }
 
 TEST(ParamDefaults, EachAddedParameterHasItsIdNameRangeAndDefault) {
-    for (const Before& b : kAdded) {
-        const mht::ParamField<Q16>* q = mht::param_by_id<Q16>(b.id);
-        const mht::ParamField<double>* d = mht::param_by_id<double>(b.id);
-        ASSERT_NE(q, nullptr) << b.name;
-        ASSERT_NE(d, nullptr) << b.name;
-        EXPECT_STREQ(q->name, b.name);
-        EXPECT_STREQ(q->unit, b.unit) << b.name;
-        EXPECT_EQ(q->default_value.raw(), b.default_raw) << b.name;
-        EXPECT_EQ(q->min.raw(), b.min_raw) << b.name;
-        EXPECT_EQ(q->max.raw(), b.max_raw) << b.name;
-        EXPECT_EQ(std::memcmp(&d->default_value, &b.default_value, sizeof(double)), 0) << b.name;
-    }
+    for (const Before& b : kAdded) expect_row(b);
 }
 
 TEST(ParamDefaults, NoParameterWasDroppedAndNewOnesTakeNewIds) {
