@@ -99,6 +99,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                                          r.kind == Kind::LeaderMeasurement;
                 if (measurement) {
                     MHT_FUZZ_CHECK(counter != h.counter);
+                } else if (r.kind == Kind::Estop) {
+                    // ESTOP: any counter with a valid CRC (it latches; a counter rule let an
+                    // attacker block it, firmware/can/can_receiver.cpp).
                 } else {
                     MHT_FUZZ_CHECK(counter == ((h.counter + 1) & kE2ECounterMask));
                 }
