@@ -23,7 +23,7 @@ struct ProximityGuardParams {
     T brake = num<T>(1.0);        // m/s^2, a
 };
 
-// Caps v_cmd; returns true when it did (the caller reports kLimitSpeed).
+// Caps v_cmd; returns true when it did (the caller reports kLimitProximity).
 template <class T>
 bool proximity_guard(const ProximityGuardParams<T>& p, T range, T bearing, T& v_cmd) {
     if (p.stop_range <= zero<T>() || v_cmd <= zero<T>()) return false;

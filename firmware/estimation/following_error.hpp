@@ -69,11 +69,10 @@ public:
     int update(const T (&command)[kJointCount], const T (&voltage)[kJointCount],
                const T (&rate)[kJointCount], const FollowingErrorParams<T>& p, uint32_t judge_us) {
         constexpr uint32_t period_us = kControlPeriodUs;
-        // Travels as sums of rates over ticks (rad/s x ticks): no per-tick rounding of rate x dt.
-        constexpr T kTicksPerSecond = num<T>(static_cast<double>(kControlRateHz));
-        const T travel_sum = p.travel * kTicksPerSecond;
-        const T error_sum = p.error * kTicksPerSecond;
-        const T owed_rate = p.error / p.time;  // rad/s
+        const Thresholds& th = thresholds(p);
+        const T travel_sum = th.travel_sum;
+        const T error_sum = th.error_sum;
+        const T owed_rate = th.owed_rate;
         int lowest = -1;
         for (int j = 0; j < kJointCount; ++j) {
             Episode& e = episode_[j];
@@ -97,6 +96,27 @@ public:
     }
 
 private:
+    // What the parameters imply, recomputed only when they change (no divide on a steady tick).
+    // Travels are sums of rates over ticks (rad/s x ticks): no per-tick rounding of rate x dt.
+    struct Thresholds {
+        T travel{}, error{}, time{};  // the parameters these were computed from
+        T travel_sum{}, error_sum{}, owed_rate{};
+        bool valid = false;
+    };
+    const Thresholds& thresholds(const FollowingErrorParams<T>& p) {
+        Thresholds& th = thresholds_;
+        if (th.valid && th.travel == p.travel && th.error == p.error && th.time == p.time) return th;
+        constexpr T kTicksPerSecond = num<T>(static_cast<double>(kControlRateHz));
+        th.travel = p.travel;
+        th.error = p.error;
+        th.time = p.time;
+        th.travel_sum = p.travel * kTicksPerSecond;
+        th.error_sum = p.error * kTicksPerSecond;
+        th.owed_rate = p.error / p.time;  // rad/s
+        th.valid = true;
+        return th;
+    }
+
     struct Episode {
         T asked{};   // commanded travel, rad/s x ticks
         T moved{};   // measured travel, rad/s x ticks
@@ -112,6 +132,7 @@ private:
     }
 
     Episode episode_[kJointCount]{};
+    Thresholds thresholds_{};
 };
 
 }  // namespace mht
