@@ -293,8 +293,16 @@ AttackOutcome forge_session(AttackContext& ctx) {
     for (int i = 0; i < 4 && synced; ++i) {
         std::this_thread::sleep_for(300ms);
         const double v = 1.6 + 0.1 * i;
-        for (const CanFrame& f : signed_frames(c, tx, write_msg(v))) ctx.console.send(f);
-        if (answered(c, v)) ++applied;
+        // The flood of forged sessions can cost a frame in a starved guest; a console re-sends an
+        // unanswered write (freshly signed), as mht_ctl does. A session that moved the console's
+        // epoch or pushed the counter out of the window fails the resend as well.
+        for (int send = 0; send < 2; ++send) {
+            for (const CanFrame& f : signed_frames(c, tx, write_msg(v))) ctx.console.send(f);
+            if (answered(c, v)) {
+                ++applied;
+                break;
+            }
+        }
     }
     const uint32_t epoch = c.signer().epoch();
     stop = true;

@@ -65,22 +65,28 @@ int cmd_param(OperatorConsole& c, const std::string& op, const std::string& name
                           field.max, field.unit);
             return bad_input(b);
         }
-        ParamWriteMsg w;
-        w.param_id = static_cast<uint8_t>(id);
-        w.value = Q16::from_double(*value);
-        if (!c.send(w, 2)) return unsigned_command(c.signer().session_refused());
-    } else {
-        ParamReadMsg r;
-        r.param_id = static_cast<uint8_t>(id);
-        c.send(r, 2);
     }
+    // A read and a write of one value are idempotent, so a request whose answer does not come
+    // (a frame lost on a busy bus, a starved node) is sent again, freshly signed, before giving up.
     std::optional<ParamReadbackMsg> rb;
-    const bool ok = c.pump(kReplyTimeoutMs, [&](const RxResult& r) {
-        ParamReadbackMsg m;
-        if (r.read(m) && m.param_id == id) rb = m;
-        return rb.has_value();
-    });
-    if (!ok) return no_answer("ParamReadback");
+    for (int attempt = 0; attempt < kParamAttempts && !rb; ++attempt) {
+        if (op == "set") {
+            ParamWriteMsg w;
+            w.param_id = static_cast<uint8_t>(id);
+            w.value = Q16::from_double(*value);
+            if (!c.send(w, 2)) return unsigned_command(c.signer().session_refused());
+        } else {
+            ParamReadMsg r;
+            r.param_id = static_cast<uint8_t>(id);
+            c.send(r, 2);
+        }
+        c.pump(kReplyTimeoutMs, [&](const RxResult& r) {
+            ParamReadbackMsg m;
+            if (r.read(m) && m.param_id == id) rb = m;
+            return rb.has_value();
+        });
+    }
+    if (!rb) return no_answer("ParamReadback", kParamAttempts);
     const double in_force = rb->value.to_double();
     if (rb->status != ParamStatus::Ok) {
         const char* why = rb->status == ParamStatus::OutOfRange ? "refused (out of range or inconsistent with the other parameters)"

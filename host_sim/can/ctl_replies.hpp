@@ -8,13 +8,16 @@
 namespace mht::ctl {
 
 inline constexpr int kReplyTimeoutMs = 1500;
+inline constexpr int kParamAttempts = 3;  // param get / set: sends before "no answer"
 
 inline int bad_input(const std::string& m) {
     std::cerr << "mht_ctl: " << m << "\n";
     return 2;
 }
-inline int no_answer(const std::string& what) {
-    std::cerr << "mht_ctl: no " << what << " from the firmware within " << kReplyTimeoutMs << " ms\n";
+inline int no_answer(const std::string& what, int attempts = 1) {
+    std::cerr << "mht_ctl: no " << what << " from the firmware within " << kReplyTimeoutMs << " ms";
+    if (attempts > 1) std::cerr << " of each of " << attempts << " requests";
+    std::cerr << "\n";
     return 1;
 }
 
