@@ -53,6 +53,7 @@ add_library(mht_sim_core STATIC
     sim/formation_geometry.cpp
     sim/formation_spec.cpp
     sim/formation_metrics.cpp
+    sim/formation_world.cpp
     faults/fault_spec_parser.cpp
     faults/fault_plan.cpp
     faults/leader_fault_filter.cpp
@@ -68,10 +69,13 @@ target_link_libraries(mht_sim_core PUBLIC mht_firmware Eigen3::Eigen nlohmann_js
 # library so its symbols are linked whatever the static-library order.
 add_library(mht_sim_hal OBJECT sim/sim_hal.cpp)
 target_link_libraries(mht_sim_hal PRIVATE mht_sim_core mht_host_warnings)
-# A formation's world ticks several Apps through the same HAL: it lives with the HAL, not in
-# the core library the unit tests link without one.
-add_executable(mht_sim app/mht_sim_main.cpp app/formation_run.cpp sim/formation_world.cpp $<TARGET_OBJECTS:mht_sim_hal>)
-target_link_libraries(mht_sim PRIVATE mht_sim_core mht_firmware CLI11::CLI11 mht_host_warnings)
+# A formation run's set-up and results, shared by mht_sim and mht_plant (app/formation_setup.hpp).
+add_library(mht_formation_setup STATIC app/formation_setup.cpp)
+target_link_libraries(mht_formation_setup PUBLIC mht_sim_core mht_cli mht_vision_sim PRIVATE mht_host_warnings)
+# Running a formation's Apps in process ticks several Apps through the same HAL: it lives
+# with the HAL, not in the core library the unit tests link without one.
+add_executable(mht_sim app/mht_sim_main.cpp app/formation_run.cpp sim/formation_in_process.cpp $<TARGET_OBJECTS:mht_sim_hal>)
+target_link_libraries(mht_sim PRIVATE mht_formation_setup mht_sim_core mht_firmware CLI11::CLI11 mht_host_warnings)
 
 # tests/bench/sim_bench.cpp needs the simulator library; tests/bench links only the firmware,
 # so link it here once the whole tree has been read (the bench targets are created later).

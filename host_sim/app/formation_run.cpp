@@ -1,156 +1,32 @@
 #include "host_sim/app/formation_run.hpp"
 
-#include <unistd.h>
-
-#include <cerrno>
 #include <chrono>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <memory>
 
+#include "host_sim/app/formation_setup.hpp"
 #include "host_sim/cli/progress.hpp"
 #include "host_sim/cli/stop_signals.hpp"
-#include "host_sim/sim/formation_metrics.hpp"
-#include "host_sim/sim/formation_spec.hpp"
+#include "host_sim/sim/formation_in_process.hpp"
 #include "host_sim/sim/formation_world.hpp"
-#include "host_sim/sim/run_output_writer.hpp"
-#include "host_sim/sim/run_outputs.hpp"
 
 namespace mht::sim {
 
-namespace {
-
-// Follower k's noise streams: the run's seed for the first (so a one-follower formation is the
-// single run), a distinct one for each other robot.
-uint64_t robot_seed(uint64_t seed, size_t k) { return seed + 0x9E3779B97F4A7C15ull * k; }
-
-void refuse_unsupported(const RunOptions& o, const Scenario& scenario, const std::string& path) {
-    const std::string name = "--formation " + path;
-    if (o.plant != "kinematic")
-        throw cli::BadInput(name + ": formations run on the kinematic plant only (--plant " + o.plant +
-                            " is not built for several robots yet)");
-    if (o.sensor != "model")
-        throw cli::BadInput(name + ": formations use the camera model (--sensor model); the synthetic camera draws one leader only");
-    if (o.range_m || o.bearing_deg)
-        throw cli::BadInput(name + ": each follower's setpoint is in the file (range_m, bearing_deg); drop --range/--bearing");
-    for (const TerrainVertex& v : scenario.terrain.vertices())
-        if (v.z_m != 0.0)
-            throw cli::BadInput(name + ": formations need flat ground; scenario '" + scenario.name + "' has terrain");
-}
-
-void write_csv(const std::filesystem::path& dir, const std::string& name, const std::vector<SampleRow>& rows) {
-    const std::filesystem::path final_path = dir / name;
-    const std::filesystem::path tmp = dir / (name + ".tmp." + std::to_string(::getpid()));
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    const std::string text = timeseries_csv(rows);
-    const bool ok = f != nullptr && std::fwrite(text.data(), 1, text.size(), f) == text.size();
-    const int error = errno;
-    if (f != nullptr && std::fclose(f) != 0 && ok) throw cli::RunFailure("cannot write " + tmp.string() + ": " + std::strerror(errno));
-    if (!ok) {
-        std::filesystem::remove(tmp);
-        throw cli::RunFailure("cannot write " + tmp.string() + ": " + std::strerror(error));
-    }
-    std::filesystem::rename(tmp, final_path);
-}
-
-}  // namespace
-
 int run_formation(cli::FrontDoor& door, const RunOptions& o, const std::string& formation_path) {
-    const SimConfig base = build_run_config(o);
-    refuse_unsupported(o, base.scenario, formation_path);
-    const Formation formation = load_formation_file(formation_path, base.scenario);
+    const FormationSetup setup = prepare_formation(o, formation_path);
+    std::unique_ptr<RunOutputWriter> writer = formation_output_writer(o, setup);
 
-    std::vector<SimConfig> configs;
-    for (size_t k = 0; k < formation.followers.size(); ++k) {
-        const FollowerSpec& f = formation.followers[k];
-        SimConfig c = base;
-        c.seed = robot_seed(o.seed, k);
-        c.scenario.range_d_m = f.range_m;
-        c.scenario.bearing_d_rad = f.bearing_rad;
-        c.start = f.start;
-        std::vector<FaultSpec> own;
-        try {
-            own = parse_fault_specs(f.faults);
-            check_fault_times(own, c.scenario);
-        } catch (const cli::BadInput& e) {
-            throw cli::BadInput(formation_path + ": follower '" + f.name + "': faults: " + e.what());
-        }
-        c.faults.insert(c.faults.end(), own.begin(), own.end());
-        // A follower of a robot stops farther out (formation_geometry.hpp); --params and the
-        // follower's own "params" come after, so either can say otherwise.
-        if (f.leader_index >= 0) {
-            const ParamWrites guard = resolve_param_writes({{"guard.stop_range", kRobotStopRangeM}}, "formation");
-            c.param_writes.insert(c.param_writes.begin(), guard.begin(), guard.end());
-        }
-        if (!f.params.empty()) {
-            const ParamWrites mine = resolve_param_writes(f.params, formation_path + ": follower '" + f.name + "' params");
-            c.param_writes.insert(c.param_writes.end(), mine.begin(), mine.end());
-        }
-        configs.push_back(std::move(c));
-    }
-    const Scenario& scenario = base.scenario;
-    const double total_s = scenario.setup_duration_s + scenario.duration_s;
-    std::unique_ptr<RunOutputWriter> writer;
-    if (!o.out.empty()) writer = std::make_unique<RunOutputWriter>(o.out, static_cast<size_t>(total_s / 0.01) + 1);
-
-    FormationWorld world(formation, configs);
+    FormationWorld world(setup.formation, setup.configs);
+    const Scenario& scenario = setup.base.scenario;
     cli::Progress progress(door.err(), "mht_sim", door.verbosity() != cli::Verbosity::Quiet && cli::stderr_is_terminal(),
-                           total_s);
+                           scenario.setup_duration_s + scenario.duration_s);
     cli::install_stop_signals();
     const auto start = std::chrono::steady_clock::now();
-    world.run([&] {
+    run_formation_in_process(world, [&] {
         progress.update(world.session_time_s());
         if (cli::stop_requested()) world.stop();
     });
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.finish();
-    const bool interrupted = cli::stop_requested();
-
-    std::vector<FormationMember> members;
-    for (size_t k = 0; k < formation.followers.size(); ++k) {
-        const FollowerSpec& f = formation.followers[k];
-        members.push_back({f.name, f.follows, f.leader_index, &world.session(static_cast<int>(k)).rows()});
-    }
-    std::vector<LeaderPose> leader;
-    for (const SampleRow& r : world.session(0).rows()) leader.push_back(scenario.leader.at(r.t_s));
-    const MetricsContext ctx{scenario.leader.last_stop_time_s()};
-    const FormationMetrics fm = compute_formation_metrics(members, leader, ctx);
-
-    RunMetrics first = fm.followers.front().run;
-    first.sim_time_s = world.session_time_s();
-    first.wall_time_s = wall;
-    first.injected_faults = injected_faults(configs.front());
-    RunOptions first_options = o;
-    first_options.range_m = formation.followers.front().range_m;
-    first_options.bearing_deg = formation.followers.front().bearing_rad * 180.0 / M_PI;
-    nlohmann::json metrics = metrics_json(first, run_info_json(first_options, configs.front().scenario));
-    metrics["formation"] = formation_path;
-    add_formation_json(fm, metrics);
-    metrics["interrupted"] = interrupted;
-    if (writer) {
-        for (const SampleRow& r : world.session(0).rows()) writer->append(r);
-        for (size_t k = 0; k < formation.followers.size(); ++k)
-            write_csv(o.out, "timeseries_" + formation.followers[k].name + ".csv", world.session(static_cast<int>(k)).rows());
-        writer->finish(metrics);
-    }
-
-    if (door.verbosity() == cli::Verbosity::Quiet) return cli::kExitOk;
-    for (const FollowerMetrics& f : fm.followers) {
-        char settle[32] = "null";
-        if (f.run.settle_time_s) std::snprintf(settle, sizeof settle, "%.2f", *f.run.settle_time_s);
-        std::printf("%s (follows %s): max range err %.3f m, max bearing err %.1f deg, settle %s s, min clearance %.2f m",
-                    f.name.c_str(), f.follows.c_str(), f.run.max_range_error_m, f.run.max_bearing_error_deg, settle,
-                    f.min_clearance_m);
-        if (f.string_gain_range) std::printf(", string gain %.2f", *f.string_gain_range);
-        std::printf("\n");
-    }
-    std::printf("%s/%s/%s seed %llu, %zu followers: min clearance %.2f m, string gain (range) %s, %.0fx real time%s\n",
-                scenario.name.c_str(), o.calibration.c_str(), o.controller.c_str(),
-                static_cast<unsigned long long>(o.seed), fm.followers.size(), fm.min_clearance_m,
-                fm.string_gain_range ? std::to_string(*fm.string_gain_range).c_str() : "null",
-                wall > 0 ? first.sim_time_s / wall : 0.0, interrupted ? " (interrupted)" : "");
-    return cli::kExitOk;
+    return finish_formation(door, o, setup, world, writer.get(), wall, cli::stop_requested());
 }
 
 }  // namespace mht::sim

@@ -1,8 +1,8 @@
 # Hardware-in-the-loop over SocketCAN (host_sim/can/README.md): the host firmware HAL and
 # mht_fw_host, the plant as CAN nodes (mht_plant), the operator console (mht_ctl), the
 # candump -L logger and the in-memory bus. Linux only (SocketCAN).
-add_library(mht_can_host STATIC socketcan_bus.cpp candump_log.cpp plant_node.cpp in_process_bus.cpp
-            command_key.cpp command_signer.cpp)
+add_library(mht_can_host STATIC socketcan_bus.cpp candump_log.cpp plant_node.cpp plant_channel.cpp
+            in_process_bus.cpp command_key.cpp command_signer.cpp)
 target_include_directories(mht_can_host PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mht_can_host PUBLIC mht_firmware mht_sim_core PRIVATE mht_host_warnings)
 
@@ -14,7 +14,7 @@ add_executable(mht_fw_host mht_fw_host_main.cpp $<TARGET_OBJECTS:mht_socketcan_h
 target_link_libraries(mht_fw_host PRIVATE mht_can_host mht_flash_emulator mht_firmware mht_cli mht_host_warnings)
 
 add_executable(mht_plant mht_plant_main.cpp)
-target_link_libraries(mht_plant PRIVATE mht_can_host mht_sim_core mht_cli mht_host_warnings)
+target_link_libraries(mht_plant PRIVATE mht_formation_setup mht_can_host mht_sim_core mht_cli mht_host_warnings)
 # --plant mujoco as in mht_sim (host_sim/mujoco/plant_selection.hpp), when the build has MuJoCo.
 if(TARGET mht_mujoco)
     target_link_libraries(mht_plant PRIVATE mht_mujoco)

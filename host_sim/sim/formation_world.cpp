@@ -2,11 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <new>
 #include <utility>
 
-#include "hal/hal.hpp"
 #include "host_sim/sim/formation_geometry.hpp"
 
 namespace mht::sim {
@@ -45,20 +42,24 @@ FormationWorld::FormationWorld(const Formation& formation, std::vector<SimConfig
                                         configs[k].scenario.leader);
         configs[k].leader_link = r.link.get();
         r.session = std::make_unique<SimSession>(std::move(configs[k]));
-        void* storage = ::operator new(sizeof(App), std::align_val_t{alignof(App)});
-        std::memset(storage, 0, sizeof(App));
-        r.app.reset(new (storage) App());
     }
     tick_start_.resize(robots_.size());
     advanced_.assign(robots_.size(), false);
     for (size_t k = 0; k < robots_.size(); ++k) tick_start_[k] = robots_[k].session->world_pose();
 }
 
-FormationWorld::~FormationWorld() { install_session(nullptr); }
+FormationWorld::~FormationWorld() = default;
 
-void FormationWorld::AppDeleter::operator()(App* app) const {
-    app->~App();
-    ::operator delete(app, std::align_val_t{alignof(App)});
+bool FormationWorld::running() const {
+    return std::all_of(robots_.begin(), robots_.end(), [](const Robot& r) { return r.session->running(); });
+}
+
+void FormationWorld::begin_tick() {
+    tick_start_s_ = session_time_s();
+    for (size_t k = 0; k < robots_.size(); ++k) {
+        tick_start_[k] = robots_[k].session->world_pose();
+        advanced_[k] = false;
+    }
 }
 
 Pose2 FormationWorld::pose_at(int k, double manoeuvre_t) const {
@@ -70,33 +71,6 @@ Pose2 FormationWorld::pose_at(int k, double manoeuvre_t) const {
     const Pose2 b = s.world_pose(), p = tick_start_[i];
     return {p.x_m + a * (b.x_m - p.x_m), p.y_m + a * (b.y_m - p.y_m),
             p.heading_rad + a * std::remainder(b.heading_rad - p.heading_rad, 2.0 * M_PI)};
-}
-
-void FormationWorld::run(const std::function<void()>& after_tick) {
-    // Each robot sees the calls run_app() makes on a board (boot, running, then tick and
-    // running in turn), with its own session installed for the HAL.
-    bool alive = true;
-    for (Robot& r : robots_) {
-        install_session(r.session.get());
-        r.app->boot();
-        alive = hal::running() && alive;
-    }
-    while (alive) {
-        tick_start_s_ = session_time_s();
-        for (size_t k = 0; k < robots_.size(); ++k) {
-            tick_start_[k] = robots_[k].session->world_pose();
-            advanced_[k] = false;
-        }
-        for (int k : formation_.order) {
-            Robot& r = robots_[static_cast<size_t>(k)];
-            install_session(r.session.get());
-            r.app->tick();
-            advanced_[static_cast<size_t>(k)] = true;
-            alive = hal::running() && alive;
-        }
-        if (after_tick) after_tick();
-    }
-    install_session(nullptr);
 }
 
 void FormationWorld::stop() {
