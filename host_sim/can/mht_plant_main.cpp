@@ -230,18 +230,22 @@ int run(cli::FrontDoor& door, const Options& o) {
                 }
         } else {
             deadline += std::chrono::microseconds(kControlPeriodUs);
-            for (;;) {
-                const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-                if (left <= 0) break;
-                if (robots.channels.size() == 1) {
+            if (robots.channels.size() == 1) {
+                for (;;) {
+                    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+                    if (left <= 0) break;
                     robots.channels.front()->take(static_cast<int>(left), log_time());
-                    continue;
                 }
-                // Several buses: read each dry, then wait a millisecond.
-                bool any = false;
-                for (auto& c : robots.channels)
-                    while (c->take(0, log_time())) any = true;
-                if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            } else {
+                // Several buses: read each dry, at least once a tick (a plant running late must
+                // still hear its firmwares), then wait a millisecond until the deadline.
+                for (;;) {
+                    bool any = false;
+                    for (auto& c : robots.channels)
+                        while (c->take(0, log_time())) any = true;
+                    if (Clock::now() >= deadline) break;
+                    if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                }
             }
             std::this_thread::sleep_until(deadline);
         }

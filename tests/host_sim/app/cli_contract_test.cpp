@@ -192,6 +192,23 @@ TEST(CliCtl, ArgumentsBeforeTheBus) {
     expect_bad_input(shell(bin("mht_ctl") + " --can mht_no_such0 mode idle"), "mht_ctl: --can:");
 }
 
+// Issue 21 item 4: mht_plant --formation takes one bus per follower, each its own, and
+// refuses anything else before it opens a bus (no CAN in this kernel: a good set of buses
+// gets as far as opening the first).
+TEST(CliPlant, FormationNeedsOneBusPerFollower) {
+    const std::string plant = bin("mht_plant") + " --scenario quarter_circle --formation " +
+                              std::string(MHT_SOURCE_DIR) + "/host_sim/formations/column3.json";
+    expect_bad_input(shell(plant + " --can mht_no_such0"),
+                     "has 3 followers (f1, f2, f3): give one --can per follower, in that order (got 1: mht_no_such0)");
+    expect_bad_input(shell(plant + " --can mht_no_such0 --can mht_no_such1 --can mht_no_such0"),
+                     "--can: each follower needs its own interface");
+    expect_bad_input(shell(plant + " --can mht_no_such0 --can mht_no_such1 --can mht_no_such2 --log x.log"),
+                     "--log: with --formation each robot's log is DIR/can_<name>.log");
+    expect_bad_input(shell(bin("mht_plant") + " --scenario quarter_circle --can mht_no_such0 --can mht_no_such1"),
+                     "--can: one interface for a single robot (got 2");
+    expect_bad_input(shell(plant + " --can mht_no_such0 --can mht_no_such1 --can mht_no_such2"), "mht_plant: --can:");
+}
+
 TEST(CliPlot, BadCsvIsOneLine) {
     const std::string dir = out_dir_for("plot_bad");
     write_text(dir + "/timeseries.csv", "t,range_m\n0,abc\n");
