@@ -38,13 +38,8 @@ tools/hil --can vcan0 --can vcan1 --can vcan2 ${run[*]} --out /out/hil 2>&1 | ca
 t1=\$(date +%s%N)
 echo \"guest_hil_seconds \$(( (t1 - t0) / 1000000 ))e-3\"
 "
-t0=$(date +%s%N)
-vcan_vm --smp 2 --timeout 500 --out "$scratch/vm" -- bash -c "$guest" >"$scratch/vm.txt" 2>&1
-status=$?
-t1=$(date +%s%N)
-cat "$scratch/vm.txt"
-echo "VM boot + lockstep formation run: $(( (t1 - t0) / 1000000 )) ms, guest exit $status"
-[ "$status" -eq 0 ] || { echo "FAIL the VM run"; echo "0 passed, 1 failed"; exit 1; }
+vcan_vm_or_fail "VM boot + lockstep formation run" "$scratch/vm.txt" \
+    --timeout 500 --out "$scratch/vm" -- bash -c "$guest"
 
 python3 - "$scratch" "$formation" <<'PY'
 import json, re, sys

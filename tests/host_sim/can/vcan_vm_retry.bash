@@ -13,3 +13,18 @@ vcan_vm() {
     fi
     return "$st"
 }
+
+# vcan_vm_or_fail LABEL LOG ARGS...: vcan_vm ARGS with its output kept in LOG and then shown;
+# prints LABEL with the VM's wall time (boot included) and the guest's exit status, and ends
+# the test as failed when that status is not 0.
+vcan_vm_or_fail() {
+    local label=$1 log=$2 t0 t1 st
+    shift 2
+    t0=$(date +%s%N)
+    vcan_vm "$@" >"$log" 2>&1
+    st=$?
+    t1=$(date +%s%N)
+    cat "$log"
+    echo "$label: $(( (t1 - t0) / 1000000 )) ms, guest exit $st"
+    [ "$st" -eq 0 ] || { echo "FAIL the VM run"; echo "0 passed, 1 failed"; exit 1; }
+}
