@@ -18,7 +18,7 @@ set -uo pipefail
 repo=$(cd "$(dirname "$0")/../../.." && pwd)
 # shellcheck source=tests/host_sim/can/vcan_vm_retry.bash
 . "$repo/tests/host_sim/can/vcan_vm_retry.bash"
-cd "$repo"  # the guest runs COMMAND in this folder; the formation's path is recorded as given
+cd "$repo" || exit 1  # the guest runs COMMAND in this folder; the formation's path is recorded as given
 bin=${MHT_BIN_DIR:-$repo/build/host/bin}
 sim=${MHT_SIM:-$bin/mht_sim}
 export MHT_BIN_DIR=$bin
