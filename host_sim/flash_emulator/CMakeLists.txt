@@ -13,6 +13,7 @@ pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET GLOBAL libsodium)
 # targets exist once the whole tree has been read, so link the extras then.
 function(mht_link_storage_security_tests)
     foreach(name param_store_test param_store_power_cut_test param_record_migration_test
+                 param_store_wear_test boot_flash_wear_test
                  command_auth_test boot_epoch_test
                  can_io_auth_test can_io_param_save_test boot_report_test)
         if(TARGET ${name})

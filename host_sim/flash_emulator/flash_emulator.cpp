@@ -16,7 +16,9 @@ using storage::kPhraseBytes;
 using storage::kSectorBytes;
 
 FlashEmulator::FlashEmulator(std::string path, uint32_t sector_count)
-    : path_(std::move(path)), image_(size_t{sector_count} * kSectorBytes, kErasedByte) {
+    : path_(std::move(path)),
+      image_(size_t{sector_count} * kSectorBytes, kErasedByte),
+      erase_cycles_(sector_count, 0u) {
     fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT, 0644);
     if (fd_ < 0) throw std::runtime_error("flash emulator: cannot open " + path_ + ": " + std::strerror(errno));
     struct stat st {};
@@ -90,6 +92,7 @@ FlashResult FlashEmulator::erase_sector(uint32_t sector) {
     if (power_lost_) return FlashResult::PowerLost;
     if (size_t{sector} * kSectorBytes >= image_.size()) return FlashResult::OutOfRange;
     const uint32_t base = sector * kSectorBytes;
+    ++erase_cycles_[sector];
     uint32_t progress = 0;
     if (!cut_now(progress)) {
         std::memset(image_.data() + base, kErasedByte, kSectorBytes);

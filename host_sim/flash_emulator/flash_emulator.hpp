@@ -12,6 +12,10 @@
 //   erase, progress p in 0..4: p = 0 nothing changed, 1..3 torn cells, 4 erased but unreported.
 // A torn cell is either Physical (each bit the operation would flip is flipped or not, at
 // random: partial charge) or Arbitrary (any value at all), from a seeded generator.
+//
+// Wear: erase_cycles(sector) counts the erases started on each sector since construction
+// (a torn one too: it stressed the cells all the same), what the FTFE's endurance figure
+// (10^4 cycles per sector guaranteed) is counted in.
 #pragma once
 
 #include <cstdint>
@@ -44,6 +48,9 @@ public:
     uint64_t operations() const { return operations_; }  // erase + program calls so far
     uint32_t size_bytes() const { return static_cast<uint32_t>(image_.size()); }
     const std::vector<uint8_t>& image() const { return image_; }
+    uint32_t erase_cycles(uint32_t sector) const {
+        return sector < erase_cycles_.size() ? erase_cycles_[sector] : 0u;
+    }
 
     storage::FlashResult erase_sector(uint32_t sector);
     storage::FlashResult program_phrase(uint32_t address, const uint8_t* phrase);
@@ -60,6 +67,7 @@ private:
     std::string path_;
     int fd_ = -1;
     std::vector<uint8_t> image_;
+    std::vector<uint32_t> erase_cycles_;
     uint64_t operations_ = 0;
     bool armed_ = false;
     bool power_lost_ = false;
