@@ -31,7 +31,6 @@ set(MHT_IO_SOURCES
     ${MHT_FW}/security/key_record.cpp
     ${MHT_FW}/security/siphash.cpp
     ${MHT_FW}/security/session_mac.cpp
-    ${MHT_FW}/storage/bank_store.cpp
     ${MHT_FW}/storage/crc32.cpp
     ${MHT_FW}/storage/record.cpp
     ${MHT_FW}/storage/record_log.cpp)

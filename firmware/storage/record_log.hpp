@@ -11,10 +11,15 @@
 // power cut, or cells that changed since). The newest record is the valid one with the
 // latest sequence (wrap-safe). An unreadable slot may have held a record newer than it, so
 // the owner can step past it (`unreadable`).
-// Append: into the newest record's sector, at the first erased slot after its last used one;
-// when that sector is full, the other sector is erased, blank-checked and written at slot 0 -
-// the newest record stays untouched until the new one is committed, so a power cut at any
-// point leaves it readable.
+// Append: into the home sector - the newest record's, or the one the owner names (the
+// parameter store: the sector of the record in force, which may be older than a rejected
+// newest one) - at the first erased slot after its last used one; when that sector is full,
+// the other sector is erased, blank-checked and written at slot 0. The home sector stays
+// untouched until the new record is committed, so a power cut at any point leaves its
+// records readable.
+//
+// Wear: a sector is erased once per slots_per_sector appends into it, i.e. the log erases
+// once per slots_per_sector records (a record per erase before the log).
 #pragma once
 
 #include <cstdint>
@@ -49,6 +54,18 @@ constexpr uint32_t log_slot_address(const RecordLogLayout& l, int sector, uint32
 
 RecordLogScan scan_record_log(const FlashDevice& flash, const RecordLogLayout& layout);
 
+// What the scan saw in each slot that is not erased, in scan order (sector 0 slot 0 first):
+// `status` is Valid for a committed, CRC-correct record of this kind that fits its slot
+// (`header` then holds its header), else why not (a record longer than its slot: BadLength).
+struct RecordLogVisitor {
+    void* context;
+    void (*visit)(void* context, int sector, uint32_t slot, RecordStatus status,
+                  const RecordHeader& header);
+};
+
+RecordLogScan scan_record_log(const FlashDevice& flash, const RecordLogLayout& layout,
+                              const RecordLogVisitor& visitor);
+
 struct RecordLogAppend {
     FlashResult flash = FlashResult::Ok;
     int sector = -1;
@@ -56,9 +73,15 @@ struct RecordLogAppend {
     bool erased = false;  // the write needed a sector erase
 };
 
-// Appends `header`/`payload` after `scan` (the log's state just read).
+// Appends `header`/`payload` after `scan` (the log's state just read), home = the newest
+// record's sector.
 RecordLogAppend append_to_record_log(const FlashDevice& flash, const RecordLogLayout& layout,
                                      const RecordLogScan& scan, const RecordHeader& header,
                                      const uint8_t* payload);
+
+// The same with the home sector named (0/1; -1: none to keep, the first sector with room).
+RecordLogAppend append_to_record_log(const FlashDevice& flash, const RecordLogLayout& layout,
+                                     const RecordLogScan& scan, int home_sector,
+                                     const RecordHeader& header, const uint8_t* payload);
 
 }  // namespace mht::storage

@@ -156,7 +156,7 @@ TEST_F(CanIoParamSave, AWrittenValueSavedWithParamSaveIsInForceAfterARebootOnThe
         ASSERT_TRUE(boot.has_value());
         EXPECT_EQ(boot->store, ParamStoreState::Stored);
         EXPECT_EQ(boot->sequence, 1u);
-        // A second change and save goes to the other bank with the next sequence.
+        // A second change and save is appended after the first with the next sequence.
         Console op;
         op.write(robot.io, kKpX, kp_default);
         robot.io.serve_params(robot.rig.step);  // between ticks
@@ -168,7 +168,9 @@ TEST_F(CanIoParamSave, AWrittenValueSavedWithParamSaveIsInForceAfterARebootOnThe
         EXPECT_EQ(saved->sequence, 2u);
     }
     Robot robot(path);
-    EXPECT_EQ(robot.boot.bank, 1);
+    EXPECT_EQ(robot.boot.sector, 0);
+    EXPECT_EQ(robot.boot.slot, 1u);
+    EXPECT_EQ(robot.boot.sequence, 2u);
     EXPECT_NEAR(robot.kp_x(), kp_default, 1e-4);
 }
 
@@ -275,24 +277,24 @@ TEST_F(CanIoParamSave, CorruptedBanksBootTheDefaultsAndAreReportedNotLatched) {
         Console op;
         op.write(robot.io, kKpX, 2.5);
         robot.io.serve_params(robot.rig.step);  // between ticks
-        op.save(robot.io);  // bank 0, sequence 1
+        op.save(robot.io);  // slot 0, sequence 1
         robot.io.serve_params(robot.rig.step);  // between ticks
         op.write(robot.io, kKpX, 3.5);
         robot.io.serve_params(robot.rig.step);  // between ticks
-        op.save(robot.io);  // bank 1, sequence 2
+        op.save(robot.io);  // slot 1, sequence 2
         robot.io.serve_params(robot.rig.step);  // between ticks
         ASSERT_EQ(robot.io.param_store_sequence(), 2u);
         // One payload bit flipped in each committed record: both fail their CRC.
         std::vector<uint8_t> image = robot.flash->image();
-        for (uint32_t sector : kLayout.bank_sector) {
-            image[storage::sector_address(sector) + storage::kRecordHeaderBytes + 5] ^= 0x04;
+        for (uint32_t slot = 0; slot < 2; ++slot) {
+            image[storage::sector_address(kLayout.sector[0]) + slot * storage::kParamSlotBytes +
+                  storage::kRecordHeaderBytes + 5] ^= 0x04;
         }
         robot.flash->load_image(image);
     }
     Robot robot(path);
     EXPECT_EQ(robot.boot.outcome, storage::ParamLoadOutcome::Defaults);
-    EXPECT_EQ(robot.boot.banks[0].record, storage::RecordStatus::BadCrc);
-    EXPECT_EQ(robot.boot.banks[1].record, storage::RecordStatus::BadCrc);
+    EXPECT_EQ(robot.boot.bad_crc, 2u);
     EXPECT_EQ(robot.io.param_store_state(), ParamStoreState::Corrupt);
     EXPECT_DOUBLE_EQ(robot.kp_x(), Q16::from_double(default_params<double>().lf.kp_x).to_double());
     const auto boot = save_result(robot.io);

@@ -108,9 +108,10 @@ TEST_F(Format1Flash, LoadsWithEveryValueItWasSavedWith) {
     Params<Q16> out = default_params<Q16>();
     const ParamLoadReport r = load_params(emu_->device(), kLayout, out);
     EXPECT_EQ(r.outcome, ParamLoadOutcome::Newest);
-    EXPECT_EQ(r.bank, 0);
+    EXPECT_EQ(r.sector, 0);
+    EXPECT_EQ(r.slot, 0u);
     EXPECT_EQ(r.sequence, 1u);
-    EXPECT_EQ(r.banks[0].version, kParamFormatPositional);
+    EXPECT_EQ(r.version, kParamFormatPositional);
     EXPECT_FALSE(r.corrupt());
     EXPECT_EQ(r.fault, fault_code(FaultFamily::None));
     EXPECT_TRUE(same_params(out, saved_by_format_1()));
@@ -118,17 +119,22 @@ TEST_F(Format1Flash, LoadsWithEveryValueItWasSavedWith) {
     EXPECT_EQ(out.enh.turn_servo_band, Q16::from_double(0.02));
 }
 
-TEST_F(Format1Flash, TheNextSaveIsFormat2InTheOtherBankAndKeepsTheSet) {
+TEST_F(Format1Flash, TheNextSaveIsFormat2AppendedAfterItAndKeepsTheSet) {
     Params<Q16> loaded = default_params<Q16>();
     ASSERT_EQ(load_params(emu_->device(), kLayout, loaded).outcome, ParamLoadOutcome::Newest);
     const ParamSaveReport s = save_params(emu_->device(), kLayout, loaded);
     ASSERT_TRUE(s.ok());
-    EXPECT_EQ(s.bank, 1);  // the format-1 record stays until the save after this one
+    // Appended in the record log after the format-1 record (its slot 0), which stays.
+    EXPECT_EQ(s.sector, 0);
+    EXPECT_EQ(s.slot, 1u);
+    EXPECT_FALSE(s.erased);
     EXPECT_EQ(s.sequence, 2u);
     Params<Q16> out = default_params<Q16>();
     const ParamLoadReport r = load_params(emu_->device(), kLayout, out);
-    EXPECT_EQ(r.bank, 1);
-    EXPECT_EQ(r.banks[1].version, kParamFormatVersion);
+    EXPECT_EQ(r.sector, 0);
+    EXPECT_EQ(r.slot, 1u);
+    EXPECT_EQ(r.version, kParamFormatVersion);
+    EXPECT_EQ(r.records, 2u);
     EXPECT_TRUE(same_params(out, saved_by_format_1()));
 }
 

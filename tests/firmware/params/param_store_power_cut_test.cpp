@@ -1,10 +1,11 @@
-// Power cut at every step of a parameter save: during the erase (5 levels of completion) and
-// at every byte of every phrase program (a phrase cut after 0..8 bytes, the byte at the cut
-// torn), with torn cells either physically plausible (some of the flipping bits landed) or
-// arbitrary. After each cut the flash file is reopened (a reboot) and loaded: the set in force
-// must be exactly the old one or exactly the new one. A retry of the save must then succeed
-// over the torn bank. Exhaustive over several saves in a row, from blank flash and across the
-// sequence-number wrap.
+// Power cut at every step of a parameter save: during the erase, when the save needs one (5
+// levels of completion), and at every byte of every phrase program (a phrase cut after 0..8
+// bytes, the byte at the cut torn), with torn cells either physically plausible (some of the
+// flipping bits landed) or arbitrary. After each cut the flash file is reopened (a reboot) and
+// loaded: the set in force must be exactly the old one or exactly the new one. A retry of the
+// save must then succeed after the torn slot. Exhaustive over enough saves in a row from blank
+// flash to fill both sectors of the record log and come back to the first (appends into a
+// sector, and the two saves that erase the other one), and across the sequence-number wrap.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -53,6 +54,7 @@ struct Tally {
     int loaded_old = 0;
     int loaded_new = 0;
     int wrong = 0;
+    int erasing_saves = 0;  // saves that erased the other sector (the rest appended)
 };
 
 class PowerCut : public testing::Test {
@@ -63,25 +65,37 @@ protected:
     }
     void TearDown() override { std::remove(path_.c_str()); }
 
+    // Whether save(new_set) from `before` starts with a sector erase (an uncut save, thrown away).
+    bool save_erases(const std::vector<uint8_t>& before, const Params<Q16>& new_set) {
+        FlashEmulator emu(path_, kSectors);
+        emu.load_image(before);
+        const ParamSaveReport s = save_params(emu.device(), kLayout, new_set);
+        EXPECT_TRUE(s.ok());
+        return s.erased;
+    }
+
     // Cuts save(new_set) at every point, starting each time from `before` (whose load gives
     // old_set, or the defaults when old_is_defaults).
     void cut_everywhere(const std::vector<uint8_t>& before, const Params<Q16>& old_set,
                         bool old_is_defaults, const Params<Q16>& new_set, Tally& t) {
-        const uint32_t ops = record_operation_count(kParamPayloadBytes);
+        const bool erases = save_erases(before, new_set);
+        const uint32_t ops = record_operation_count(kParamPayloadBytes) - (erases ? 0u : 1u);
+        if (erases) ++t.erasing_saves;
         for (TornBits torn : {TornBits::Physical, TornBits::Arbitrary}) {
             for (uint32_t op = 0; op < ops; ++op) {
-                const uint32_t steps = op == 0 ? sim::kEraseCutSteps : sim::kProgramCutSteps;
+                const uint32_t steps =
+                    erases && op == 0 ? sim::kEraseCutSteps : sim::kProgramCutSteps;
                 for (uint32_t progress = 0; progress < steps; ++progress) {
-                    cut_once(before, old_set, old_is_defaults, new_set, op, progress, torn, t);
+                    cut_once(before, old_set, old_is_defaults, new_set, ops - 1, op, progress,
+                             torn, t);
                 }
             }
         }
     }
 
     void cut_once(const std::vector<uint8_t>& before, const Params<Q16>& old_set,
-                  bool old_is_defaults, const Params<Q16>& new_set, uint32_t op,
-                  uint32_t progress, TornBits torn, Tally& t) {
-        const uint32_t last_op = record_operation_count(kParamPayloadBytes) - 1;
+                  bool old_is_defaults, const Params<Q16>& new_set, uint32_t last_op,
+                  uint32_t op, uint32_t progress, TornBits torn, Tally& t) {
         ++t.cut_points;
         {
             FlashEmulator emu(path_, kSectors);
@@ -145,24 +159,29 @@ protected:
 };
 
 void report(const Tally& t) {
-    std::printf("cut points %d: old set %d, new set %d, neither %d\n", t.cut_points, t.loaded_old,
-                t.loaded_new, t.wrong);
+    std::printf("cut points %d (%d erasing saves): old set %d, new set %d, neither %d\n",
+                t.cut_points, t.erasing_saves, t.loaded_old, t.loaded_new, t.wrong);
 }
 
-TEST_F(PowerCut, EveryCutOfFiveSavesFromBlankLoadsOldOrNew) {
+TEST_F(PowerCut, EveryCutOfTenSavesFromBlankLoadsOldOrNew) {
     const std::vector<uint8_t> blank(size_t{kSectors} * kSectorBytes, kErasedByte);
-    const Tally t = run_chain(blank, default_params<Q16>(), true, 0, 5);
+    constexpr int kSaves = 2 * static_cast<int>(kParamSlotsPerSector) + 2;
+    const Tally t = run_chain(blank, default_params<Q16>(), true, 0, kSaves);
     report(t);
-    const uint32_t per_save =
-        2 * (sim::kEraseCutSteps + (record_operation_count(kParamPayloadBytes) - 1) * sim::kProgramCutSteps);
-    EXPECT_EQ(t.cut_points, static_cast<int>(5 * per_save));
+    // Saves 5 and 9 move into the other sector (erase it); the rest append (blank flash needs
+    // no erase).
+    EXPECT_EQ(t.erasing_saves, 2);
+    const uint32_t per_append =
+        2 * (record_operation_count(kParamPayloadBytes) - 1) * sim::kProgramCutSteps;
+    EXPECT_EQ(t.cut_points, static_cast<int>(kSaves * per_append + 2 * 2 * sim::kEraseCutSteps));
     EXPECT_EQ(t.wrong, 0);
     EXPECT_GT(t.loaded_new, 0);
     EXPECT_GT(t.loaded_old, t.loaded_new);
 }
 
 TEST_F(PowerCut, EveryCutAcrossTheSequenceWrapLoadsOldOrNew) {
-    // Bank 0 holds sequence 0xFFFFFFFE, bank 1 0xFFFFFFFF: the next saves are numbered 0 and 1.
+    // Sector 0 holds sequence 0xFFFFFFFE, sector 1 0xFFFFFFFF (each at slot 0, as the two-bank
+    // store left them): the next saves are numbered 0 and 1, appended into sector 1.
     std::vector<uint8_t> state;
     {
         FlashEmulator emu(path_, kSectors);

@@ -1,4 +1,4 @@
-// The two-bank parameter store, its record format and CRC, and the flash emulator's contract.
+// The parameter store's record log, its record format and CRC, and the flash emulator's contract.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -153,23 +153,36 @@ TEST(ParamStore, BlankFlashGivesDefaultsAndTheFault) {
     std::remove(path.c_str());
 }
 
-TEST(ParamStore, SavesAlternateBanksAndLoadTakesTheNewest) {
-    const std::string path = temp_flash("alternate");
+// Issue 18 item 11: saves append inside a sector; a sector is erased only when the log moves
+// into it, once per kParamSlotsPerSector saves (4 with 1 KiB slots), never at the sector the
+// set in force is in.
+TEST(ParamStore, SavesAppendInsideASectorAndEraseOnlyWhenFull) {
+    const std::string path = temp_flash("append");
     FlashEmulator emu(path, 2);
-    for (int k = 0; k < 6; ++k) {
+    constexpr uint32_t kSlots = kParamSlotsPerSector;
+    static_assert(kSlots == 4);
+    constexpr int kSaves = 2 * static_cast<int>(kSlots) + 2;  // both sectors filled, then the first again
+    for (int k = 1; k <= kSaves; ++k) {
         const ParamSaveReport s = save_params(emu.device(), kLayout, variant(k));
         ASSERT_TRUE(s.ok());
-        EXPECT_EQ(s.bank, k % 2);
-        EXPECT_EQ(s.sequence, static_cast<uint32_t>(k + 1));
+        const uint32_t n = static_cast<uint32_t>(k - 1);  // records before this one
+        EXPECT_EQ(s.sector, static_cast<int>(n / kSlots % 2)) << k;
+        EXPECT_EQ(s.slot, n % kSlots) << k;
+        EXPECT_EQ(s.erased, n >= kSlots && n % kSlots == 0) << k;  // blank flash needs no erase
+        EXPECT_EQ(s.sequence, static_cast<uint32_t>(k));
         Params<Q16> out = default_params<Q16>();
         const ParamLoadReport r = load_params(emu.device(), kLayout, out);
         EXPECT_EQ(r.outcome, ParamLoadOutcome::Newest);
-        EXPECT_EQ(r.bank, k % 2);
+        EXPECT_EQ(r.sector, s.sector);
+        EXPECT_EQ(r.slot, s.slot);
         EXPECT_EQ(r.fault, fault_code(FaultFamily::None));
+        EXPECT_FALSE(r.corrupt());
         EXPECT_TRUE(same_params(out, variant(k))) << k;
     }
-    // One erase and the record's phrases per save: the store does no hidden extra writes.
-    EXPECT_EQ(emu.operations(), 6 * record_operation_count(kParamPayloadBytes));
+    EXPECT_EQ(emu.erase_cycles(0), 1u);  // save 9
+    EXPECT_EQ(emu.erase_cycles(1), 1u);  // save 5
+    // The record's phrases per save and the two erases: the store does no hidden extra writes.
+    EXPECT_EQ(emu.operations(), kSaves * (record_operation_count(kParamPayloadBytes) - 1) + 2);
     std::remove(path.c_str());
 }
 
@@ -185,56 +198,149 @@ TEST(ParamStore, InvalidSetIsRefusedWithoutTouchingFlash) {
     std::remove(path.c_str());
 }
 
-// Writes a committed record with an arbitrary payload and sequence straight into a bank.
-void write_raw(FlashEmulator& emu, uint32_t sector, uint32_t sequence, const uint8_t* payload) {
+// Writes a committed record with an arbitrary payload and sequence straight into a slot of
+// the log (its phrases erased).
+void write_raw(FlashEmulator& emu, uint32_t sector, uint32_t slot, uint32_t sequence,
+               const uint8_t* payload) {
     RecordHeader h;
     h.magic = kParamMagic;
     h.sequence = sequence;
     h.version = kParamFormatVersion;
     h.length = static_cast<uint16_t>(kParamPayloadBytes);
-    ASSERT_EQ(write_record(emu.device(), sector, h, payload), FlashResult::Ok);
+    ASSERT_EQ(append_record(emu.device(), sector_address(sector) + slot * kParamSlotBytes, h, payload),
+              FlashResult::Ok);
 }
 
-TEST(ParamStore, NewestRecordWithOutOfRangeValueFallsBackToTheOtherBank) {
+// A committed, CRC-correct payload whose imu.gravity is out of range (~32000 m/s^2).
+void encode_rejected(int k, uint8_t (&bytes)[kParamPayloadBytes]) {
+    encode_params(variant(k), bytes);
+    value_bytes(bytes, find_param_field<Q16>("imu.gravity"))[3] = 0x7F;
+}
+
+TEST(ParamStore, NewestRecordWithOutOfRangeValueFallsBackToThePreviousOne) {
     const std::string path = temp_flash("fallback");
     FlashEmulator emu(path, 2);
     uint8_t good[kParamPayloadBytes];
     encode_params(variant(2), good);
-    write_raw(emu, 0, 41, good);
+    write_raw(emu, 0, 0, 41, good);
     uint8_t bad[kParamPayloadBytes];
-    encode_params(variant(3), bad);
-    value_bytes(bad, find_param_field<Q16>("imu.gravity"))[3] = 0x7F;  // ~32000 m/s^2, CRC still right
-    write_raw(emu, 1, 42, bad);
+    encode_rejected(3, bad);
+    write_raw(emu, 0, 1, 42, bad);
     Params<Q16> out = default_params<Q16>();
     const ParamLoadReport r = load_params(emu.device(), kLayout, out);
     EXPECT_EQ(r.outcome, ParamLoadOutcome::Older);
-    EXPECT_EQ(r.bank, 0);
-    EXPECT_EQ(r.banks[1].record, RecordStatus::Valid);
-    EXPECT_EQ(r.banks[1].params.field, find_param_field<Q16>("imu.gravity"));
+    EXPECT_EQ(r.sector, 0);
+    EXPECT_EQ(r.slot, 0u);
+    EXPECT_EQ(r.sequence, 41u);
+    EXPECT_EQ(r.records, 2u);
+    EXPECT_EQ(r.rejected, 1u);
+    EXPECT_EQ(r.rejection.field, find_param_field<Q16>("imu.gravity"));
     EXPECT_TRUE(same_params(out, variant(2)));
-    // The next save goes over the rejected record, numbered past it.
+    // The next save goes after the rejected record, numbered past it.
     const ParamSaveReport s = save_params(emu.device(), kLayout, variant(4));
     ASSERT_TRUE(s.ok());
-    EXPECT_EQ(s.bank, 1);
+    EXPECT_EQ(s.sector, 0);
+    EXPECT_EQ(s.slot, 2u);
+    EXPECT_FALSE(s.erased);
     EXPECT_EQ(s.sequence, 43u);
     std::remove(path.c_str());
 }
 
-TEST(ParamStore, BothBanksBadGivesDefaultsAndTheFault) {
+TEST(ParamStore, ACorruptNewestRecordFallsBackToThePreviousOneInTheSameSector) {
+    const std::string path = temp_flash("corrupt_same");
+    FlashEmulator emu(path, 2);
+    ASSERT_TRUE(save_params(emu.device(), kLayout, variant(1)).ok());
+    ASSERT_TRUE(save_params(emu.device(), kLayout, variant(2)).ok());
+    std::vector<uint8_t> img = emu.image();
+    img[kParamSlotBytes + kRecordHeaderBytes + 9] ^= 0x04;  // one payload bit of slot 1
+    emu.load_image(img);
+    Params<Q16> out = default_params<Q16>();
+    const ParamLoadReport r = load_params(emu.device(), kLayout, out);
+    EXPECT_EQ(r.outcome, ParamLoadOutcome::Newest);  // the newest whose bytes are right
+    EXPECT_EQ(r.sector, 0);
+    EXPECT_EQ(r.slot, 0u);
+    EXPECT_EQ(r.bad_crc, 1u);
+    EXPECT_TRUE(r.corrupt());
+    EXPECT_TRUE(same_params(out, variant(1)));
+    // The next save leaves the corrupt slot alone and appends after it.
+    const ParamSaveReport s = save_params(emu.device(), kLayout, variant(3));
+    ASSERT_TRUE(s.ok());
+    EXPECT_EQ(s.slot, 2u);
+    EXPECT_FALSE(s.erased);
+    ASSERT_EQ(load_params(emu.device(), kLayout, out).slot, 2u);
+    EXPECT_TRUE(same_params(out, variant(3)));
+    std::remove(path.c_str());
+}
+
+TEST(ParamStore, ACorruptNewestRecordFallsBackToThePreviousOneInTheOtherSector) {
+    const std::string path = temp_flash("corrupt_other");
+    FlashEmulator emu(path, 2);
+    for (int k = 1; k <= static_cast<int>(kParamSlotsPerSector) + 1; ++k) {
+        ASSERT_TRUE(save_params(emu.device(), kLayout, variant(k)).ok());
+    }
+    std::vector<uint8_t> img = emu.image();
+    img[kSectorBytes + kRecordHeaderBytes + 30] ^= 0x80;  // sector 1 slot 0: save 5
+    emu.load_image(img);
+    Params<Q16> out = default_params<Q16>();
+    const ParamLoadReport r = load_params(emu.device(), kLayout, out);
+    EXPECT_EQ(r.outcome, ParamLoadOutcome::Newest);
+    EXPECT_EQ(r.sector, 0);
+    EXPECT_EQ(r.slot, kParamSlotsPerSector - 1);
+    EXPECT_EQ(r.sequence, kParamSlotsPerSector);
+    EXPECT_TRUE(same_params(out, variant(static_cast<int>(kParamSlotsPerSector))));
+    // The set in force fills sector 0, so the next save erases sector 1 - never sector 0.
+    const uint32_t erases_0 = emu.erase_cycles(0);
+    const ParamSaveReport s = save_params(emu.device(), kLayout, variant(7));
+    ASSERT_TRUE(s.ok());
+    EXPECT_EQ(s.sector, 1);
+    EXPECT_EQ(s.slot, 0u);
+    EXPECT_TRUE(s.erased);
+    EXPECT_EQ(emu.erase_cycles(0), erases_0);
+    ASSERT_EQ(load_params(emu.device(), kLayout, out).sector, 1);
+    EXPECT_TRUE(same_params(out, variant(7)));
+    std::remove(path.c_str());
+}
+
+// Rejected records newer than the set in force fill the other sector: the save must go into
+// the set in force's sector (the newest record's sector is full, and moving on from it would
+// erase the only usable set).
+TEST(ParamStore, ASaveNeverErasesTheSectorOfTheSetInForce) {
+    const std::string path = temp_flash("keep");
+    FlashEmulator emu(path, 2);
+    uint8_t good[kParamPayloadBytes];
+    encode_params(variant(1), good);
+    write_raw(emu, 0, 0, 1, good);
+    uint8_t bad[kParamPayloadBytes];
+    encode_rejected(2, bad);
+    for (uint32_t slot = 0; slot < kParamSlotsPerSector; ++slot) write_raw(emu, 1, slot, 2 + slot, bad);
+    const ParamSaveReport s = save_params(emu.device(), kLayout, variant(3));
+    ASSERT_TRUE(s.ok());
+    EXPECT_EQ(s.sector, 0);
+    EXPECT_EQ(s.slot, 1u);
+    EXPECT_FALSE(s.erased);
+    EXPECT_EQ(s.sequence, 2 + kParamSlotsPerSector);
+    Params<Q16> out = default_params<Q16>();
+    const ParamLoadReport r = load_params(emu.device(), kLayout, out);
+    EXPECT_EQ(r.outcome, ParamLoadOutcome::Newest);
+    EXPECT_TRUE(same_params(out, variant(3)));
+    std::remove(path.c_str());
+}
+
+TEST(ParamStore, EveryRecordBadGivesDefaultsAndTheFault) {
     const std::string path = temp_flash("bothbad");
     FlashEmulator emu(path, 2);
     ASSERT_TRUE(save_params(emu.device(), kLayout, variant(1)).ok());
     ASSERT_TRUE(save_params(emu.device(), kLayout, variant(2)).ok());
     std::vector<uint8_t> img = emu.image();
-    img[kRecordHeaderBytes + 5] ^= 0x10;                 // bank 0: one payload bit
-    img[kSectorBytes + kRecordHeaderBytes + 100] ^= 0x01;  // bank 1: another
+    img[kRecordHeaderBytes + 5] ^= 0x10;                     // slot 0: one payload bit
+    img[kParamSlotBytes + kRecordHeaderBytes + 100] ^= 0x01;  // slot 1: another
     emu.load_image(img);
     Params<Q16> out = variant(7);
     const ParamLoadReport r = load_params(emu.device(), kLayout, out);
     EXPECT_EQ(r.outcome, ParamLoadOutcome::Defaults);
     EXPECT_FALSE(r.blank);
-    EXPECT_EQ(r.banks[0].record, RecordStatus::BadCrc);
-    EXPECT_EQ(r.banks[1].record, RecordStatus::BadCrc);
+    EXPECT_EQ(r.bad_crc, 2u);
+    EXPECT_TRUE(r.corrupt());
     EXPECT_EQ(fault_family(r.fault), FaultFamily::ParameterStore);
     EXPECT_TRUE(same_params(out, default_params<Q16>()));
     std::remove(path.c_str());
@@ -245,24 +351,60 @@ TEST(ParamStore, SequenceWrapsFromMaxToZero) {
     FlashEmulator emu(path, 2);
     uint8_t older[kParamPayloadBytes];
     encode_params(variant(1), older);
-    write_raw(emu, 0, 0xFFFFFFFEu, older);
+    write_raw(emu, 0, 0, 0xFFFFFFFEu, older);
     uint8_t newer[kParamPayloadBytes];
     encode_params(variant(2), newer);
-    write_raw(emu, 1, 0xFFFFFFFFu, newer);
+    write_raw(emu, 0, 1, 0xFFFFFFFFu, newer);
     ParamSaveReport s = save_params(emu.device(), kLayout, variant(3));
     ASSERT_TRUE(s.ok());
-    EXPECT_EQ(s.bank, 0);
+    EXPECT_EQ(s.slot, 2u);
     EXPECT_EQ(s.sequence, 0u);
     Params<Q16> out = default_params<Q16>();
     ParamLoadReport r = load_params(emu.device(), kLayout, out);
-    EXPECT_EQ(r.bank, 0);
+    EXPECT_EQ(r.slot, 2u);
     EXPECT_TRUE(same_params(out, variant(3)));
     s = save_params(emu.device(), kLayout, variant(4));
-    EXPECT_EQ(s.bank, 1);
+    EXPECT_EQ(s.slot, 3u);
     EXPECT_EQ(s.sequence, 1u);
     r = load_params(emu.device(), kLayout, out);
-    EXPECT_EQ(r.bank, 1);
+    EXPECT_EQ(r.slot, 3u);
     EXPECT_TRUE(same_params(out, variant(4)));
+    std::remove(path.c_str());
+}
+
+// A board saved by the two-bank store (one record at each sector's base) keeps its newest set
+// across the update, and the first save of the log appends next to it, erasing nothing.
+TEST(ParamStore, TwoBankImageLoadsItsNewestBankAndTheNextSaveAppends) {
+    const std::string path = temp_flash("twobank");
+    FlashEmulator emu(path, 2);
+    uint8_t bank0[kParamPayloadBytes];
+    encode_params(variant(1), bank0);
+    uint8_t bank1[kParamPayloadBytes];
+    encode_params(variant(2), bank1);
+    RecordHeader h;
+    h.magic = kParamMagic;
+    h.version = kParamFormatVersion;
+    h.length = static_cast<uint16_t>(kParamPayloadBytes);
+    h.sequence = 6;
+    ASSERT_EQ(write_record(emu.device(), 0, h, bank1), FlashResult::Ok);  // bank 0 newer
+    h.sequence = 5;
+    ASSERT_EQ(write_record(emu.device(), 1, h, bank0), FlashResult::Ok);
+    Params<Q16> out = default_params<Q16>();
+    ParamLoadReport r = load_params(emu.device(), kLayout, out);
+    EXPECT_EQ(r.outcome, ParamLoadOutcome::Newest);
+    EXPECT_EQ(r.sector, 0);
+    EXPECT_EQ(r.sequence, 6u);
+    EXPECT_TRUE(same_params(out, variant(2)));
+    const uint32_t erases = emu.erase_cycles(0) + emu.erase_cycles(1);
+    const ParamSaveReport s = save_params(emu.device(), kLayout, variant(3));
+    ASSERT_TRUE(s.ok());
+    EXPECT_EQ(s.sector, 0);
+    EXPECT_EQ(s.slot, 1u);
+    EXPECT_EQ(s.sequence, 7u);
+    EXPECT_EQ(emu.erase_cycles(0) + emu.erase_cycles(1), erases);
+    r = load_params(emu.device(), kLayout, out);
+    EXPECT_EQ(r.sequence, 7u);
+    EXPECT_TRUE(same_params(out, variant(3)));
     std::remove(path.c_str());
 }
 

@@ -48,14 +48,17 @@ TEST(FtfeContract, ParamStoreSavesAndLoadsAcrossAReboot) {
         Params<Q16> out = default_params<Q16>();
         EXPECT_EQ(storage::load_params(f.device(), kParamLayout, out).outcome,
                   storage::ParamLoadOutcome::Defaults);
-        for (int k = 0; k < 3; ++k) {
+        // Appended in sector 0's slots, then sector 1 erased and written at slot 0.
+        constexpr int kSaves = static_cast<int>(storage::kParamSlotsPerSector) + 1;
+        for (int k = 0; k < kSaves; ++k) {
             const storage::ParamSaveReport s =
                 storage::save_params(f.device(), kParamLayout, variant(k));
             ASSERT_TRUE(s.ok()) << k;
-            EXPECT_EQ(s.bank, k % 2);
+            EXPECT_EQ(s.sector, k < kSaves - 1 ? 0 : 1);
+            EXPECT_EQ(s.erased, k == kSaves - 1);
         }
         EXPECT_EQ(f.launches().size(),
-                  3 * storage::record_operation_count(storage::kParamPayloadBytes));
+                  kSaves * (storage::record_operation_count(storage::kParamPayloadBytes) - 1) + 1);
         for (const test::FtfeLaunch& l : f.launches()) {
             const uint32_t sector = (l.address - kStorageBase) / kSectorBytes;
             ASSERT_TRUE(sector == kParamSectors[0] || sector == kParamSectors[1]) << l.address;
@@ -66,8 +69,9 @@ TEST(FtfeContract, ParamStoreSavesAndLoadsAcrossAReboot) {
     Params<Q16> out = default_params<Q16>();
     const storage::ParamLoadReport r = storage::load_params(rebooted.device(), kParamLayout, out);
     EXPECT_EQ(r.outcome, storage::ParamLoadOutcome::Newest);
-    EXPECT_EQ(r.bank, 0);
-    EXPECT_TRUE(same_params(out, variant(2)));
+    EXPECT_EQ(r.sector, 1);
+    EXPECT_EQ(r.slot, 0u);
+    EXPECT_TRUE(same_params(out, variant(static_cast<int>(storage::kParamSlotsPerSector))));
     EXPECT_FALSE(same_params(out, variant(1)));
 }
 
@@ -106,22 +110,27 @@ TEST(FtfeContract, KeyRecordAndBootEpochSaveAndLoad) {
     EXPECT_NE(image[0], 0xFF);
 }
 
-TEST(FtfeContract, PowerCutAtEveryCommandOfASaveLoadsTheOldOrTheNewSet) {
+// A power cut at every command of the save after `prior` saves from blank (the FTFE model
+// cuts an erase either before it starts or once it is done, a program after 0..8 bytes).
+void power_cut_every_command_of_a_save(int prior, bool erases) {
     std::vector<uint8_t> before;
     {
         FakeFtfe f;
-        ASSERT_TRUE(storage::save_params(f.device(), kParamLayout, variant(1)).ok());
-        ASSERT_TRUE(storage::save_params(f.device(), kParamLayout, variant(2)).ok());
+        for (int k = 1; k <= prior; ++k) {
+            ASSERT_TRUE(storage::save_params(f.device(), kParamLayout, variant(k)).ok());
+        }
         before = f.image();
     }
-    const Params<Q16> old_set = variant(2);
-    const Params<Q16> new_set = variant(3);
-    const uint32_t ops = storage::record_operation_count(storage::kParamPayloadBytes);
+    const Params<Q16> old_set = variant(prior);
+    const Params<Q16> new_set = variant(prior + 1);
+    const uint32_t phrases = storage::record_operation_count(storage::kParamPayloadBytes) - 1;
+    const uint32_t ops = phrases + (erases ? 1u : 0u);
     int cuts = 0;
     int loaded_old = 0;
     int loaded_new = 0;
     for (uint32_t op = 0; op < ops; ++op) {
-        const uint32_t steps = op == 0 ? 2 : kPhraseBytes + 1;  // erase: none / all; 0..8 bytes
+        const bool erase = erases && op == 0;
+        const uint32_t steps = erase ? 2 : kPhraseBytes + 1;  // erase: none / all; 0..8 bytes
         for (uint32_t p = 0; p < steps; ++p) {
             std::vector<uint8_t> after_cut;
             {
@@ -158,10 +167,20 @@ TEST(FtfeContract, PowerCutAtEveryCommandOfASaveLoadsTheOldOrTheNewSet) {
             EXPECT_TRUE(same_params(out, new_set));
         }
     }
-    std::printf("FTFE power cuts: %d, old set %d, new set %d\n", cuts, loaded_old, loaded_new);
-    EXPECT_EQ(cuts, static_cast<int>(2 + (ops - 1) * (kPhraseBytes + 1)));
+    std::printf("FTFE power cuts (%s): %d, old set %d, new set %d\n",
+                erases ? "save erasing the other sector" : "appending save", cuts, loaded_old,
+                loaded_new);
+    EXPECT_EQ(cuts, static_cast<int>((erases ? 2 : 0) + phrases * (kPhraseBytes + 1)));
     EXPECT_EQ(loaded_new, 1);
     EXPECT_EQ(loaded_old, cuts - 1);
+}
+
+TEST(FtfeContract, PowerCutAtEveryCommandOfAnAppendingSaveLoadsTheOldOrTheNewSet) {
+    power_cut_every_command_of_a_save(2, false);
+}
+
+TEST(FtfeContract, PowerCutAtEveryCommandOfAnErasingSaveLoadsTheOldOrTheNewSet) {
+    power_cut_every_command_of_a_save(static_cast<int>(storage::kParamSlotsPerSector), true);
 }
 
 TEST(FtfeContract, PowerCutWhileProvisioningLeavesNoKeyOrTheWholeKey) {
