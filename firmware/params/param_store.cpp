@@ -96,7 +96,7 @@ ParamLoadReport load_params(const FlashDevice& flash, const ParamStoreLayout& la
     uint8_t buffer[kParamReadBytes];
     find_in_force(flash, log, buffer, out, s, report);
     if (report.sector < 0) {
-        out = default_params<Q16>();
+        out = kDefaultParams<Q16>;  // the constant itself: no temporary copy on the boot stack
         report.fault = fault_code(FaultFamily::ParameterStore);
         return report;
     }
