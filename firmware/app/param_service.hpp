@@ -6,8 +6,10 @@
 // Write: the field's range, then the whole set's validation; refused -> OutOfRange, the old
 // set stays; the read-back always carries the value in force. Save: refused while the robot
 // drives (POSTURE, FOLLOW, LEADER_LOST: a sector erase stalls flash for up to ~115 ms, ten
-// control periods); a set flash already holds costs no erase. Boot loads the newest valid
-// bank (boot()); a corrupt store runs the defaults and is reported, not latched as FAULT.
+// control periods; a save that appends into the record log erases nothing, but one in four
+// moves to the other sector and erases it); a set flash already holds costs no write. Boot
+// loads the newest valid record (boot()); a corrupt store runs the defaults and is reported,
+// not latched as FAULT.
 #pragma once
 
 #include <cstdint>

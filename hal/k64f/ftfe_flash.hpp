@@ -3,8 +3,8 @@
 //
 // Device-relative layout (sector n of the device = address kStorageBase + n * 4 KiB):
 //   sector 0  key record            (firmware/security/key_record.hpp)
-//   sectors 1, 2  boot epoch banks  (firmware/security/boot_epoch.hpp)
-//   sectors 3, 4  parameter banks   (firmware/params/param_store.hpp; loaded at boot, ParamSave)
+//   sectors 1, 2  boot epoch log    (firmware/security/boot_epoch.hpp)
+//   sectors 3, 4  parameter log     (firmware/params/param_store.hpp; loaded at boot, ParamSave)
 //
 // Why block 1: the code runs from block 0 (0x00000..0x7FFFF). The FTFE allows reading one
 // block while it erases or programs the other, so a command on block 1 runs while the CPU
