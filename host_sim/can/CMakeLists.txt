@@ -2,7 +2,7 @@
 # mht_fw_host, the plant as CAN nodes (mht_plant), the operator console (mht_ctl), the
 # candump -L logger and the in-memory bus. Linux only (SocketCAN).
 add_library(mht_can_host STATIC socketcan_bus.cpp candump_log.cpp plant_node.cpp in_process_bus.cpp
-            command_key.cpp command_signer.cpp)
+            command_key.cpp command_signer.cpp boot_report_text.cpp)
 target_include_directories(mht_can_host PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mht_can_host PUBLIC mht_firmware mht_sim_core PRIVATE mht_host_warnings)
 

@@ -25,7 +25,7 @@ const char* store_state_name(ParamStoreState s) {
         case ParamStoreState::Blank:
             return "blank (never saved: defaults)";
         case ParamStoreState::Corrupt:
-            return "CORRUPT (no usable bank: defaults)";
+            return "CORRUPT (no usable record: defaults)";
         case ParamStoreState::NoStore:
             return "none (no flash)";
     }

@@ -8,6 +8,7 @@
 //   mht_ctl --can IFACE param get NAME | param set NAME VALUE | param load FILE | param list
 //   mht_ctl --can IFACE param save | param store   save the set in force to flash | its state
 //   mht_ctl --can IFACE monitor [--count N]        one line per status frame (100 ms)
+//   mht_ctl --can IFACE boot                       the last reset's reason, key state and fingerprint
 //   mht_ctl --can IFACE --key FILE provision       write the robot's command key (KeyProvision)
 //   mht_ctl --key FILE key                         the key's fingerprint (no bus)
 // --key FILE: the robot's command key (32 hex digits; default: the development key, which only
@@ -27,6 +28,7 @@
 #include "firmware/params/param_fields.hpp"
 #include "firmware/security/key_provisioning.hpp"
 #include "firmware/security/key_record.hpp"
+#include "host_sim/can/boot_report_text.hpp"
 #include "host_sim/can/command_key.hpp"
 #include "host_sim/can/ctl_arguments.hpp"
 #include "host_sim/can/ctl_param_commands.hpp"
@@ -230,6 +232,19 @@ int cmd_monitor(OperatorConsole& c, int count) {
     return lines > 0 ? 0 : no_answer("status");
 }
 
+// Waits for the next FirmwareBootReport (sent every 1 s by a board with flash; none without).
+int cmd_boot(OperatorConsole& c) {
+    std::optional<FirmwareBootReportMsg> report;
+    const bool ok = c.pump(kReplyTimeoutMs, [&](const RxResult& r) {
+        FirmwareBootReportMsg m;
+        if (r.read(m)) report = m;
+        return report.has_value();
+    });
+    if (!ok) return no_answer("FirmwareBootReport (a board without flash sends none)");
+    std::cout << mht::hostcan::boot_report_line(*report) << "\n";
+    return 0;
+}
+
 void on_signal(int) { OperatorConsole::request_stop(); }
 
 }  // namespace
@@ -264,6 +279,7 @@ int main(int argc, char** argv) {
     monitor->add_option("--count", count, "stop after N lines (0 = until Ctrl-C)");
     CLI::App* provision = app.add_subcommand("provision", "write --key FILE into the robot (unprovisioned, or PROVISION strap set)");
     CLI::App* key_cmd = app.add_subcommand("key", "print the fingerprint of --key FILE");
+    CLI::App* boot = app.add_subcommand("boot", "the last reset's reason, the key state and its fingerprint (FirmwareBootReport)");
     return door.run(argc, argv, [&]() -> int {
         if (param->parsed() && param_op == "list") return cmd_param_list();
         if (const int refused = check_arguments(mode_name_arg, set->parsed(), sp, param->parsed(), param_op, param_name,
@@ -303,6 +319,7 @@ int main(int argc, char** argv) {
             if (param->parsed()) return cmd_param(console, param_op, param_name, param_value);
             if (monitor->parsed()) return cmd_monitor(console, count);
             if (provision->parsed()) return cmd_provision(console, key);
+            if (boot->parsed()) return cmd_boot(console);
             return 2;
         } catch (const mht::hostcan::CanError& e) {
             return bad_input(std::string("--can: ") + e.what());

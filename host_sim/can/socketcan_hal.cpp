@@ -137,7 +137,7 @@ void board_booted(const AppBootReport& r) {
                  r.auth.epoch.epoch);
     static const char* const state[] = {"loaded", "the newest record failed validation, the older one loaded",
                                         "blank (never saved): defaults",
-                                        "CORRUPT (no usable bank): defaults, reported in ParamSaveResult",
+                                        "CORRUPT (no usable record): defaults, reported in ParamSaveResult",
                                         "none"};
     std::fprintf(stderr, "mht_fw_host: flash %s: parameters %s, sequence %u\n", g_config.flash_path.c_str(),
                  state[static_cast<int>(r.store)], r.params.sequence);

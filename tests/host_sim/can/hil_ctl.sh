@@ -7,7 +7,8 @@
 # unprovisioned (status NO_KEY, a parameter write refused), `mht_ctl --key K provision` writes
 # the key and the firmware accepts commands signed with it; a second key is refused (no
 # PROVISION strap); after a restart the key is loaded from flash with a new boot epoch and
-# the development key's commands are refused as forged. A parameter saved with `param save`
+# the development key's commands are refused as forged, and `mht_ctl boot` names the key by the
+# fingerprint `mht_ctl key` prints. A parameter saved with `param save`
 # (ParamSave) is in force after that restart.
 #   MHT_BIN_DIR=build/host/bin tests/host_sim/can/hil_ctl.sh
 set -uo pipefail
@@ -57,6 +58,7 @@ check "mode reset leaves ESTOP" 0 "^mode IDLE" -- bash -c "$ctl mode reset >/dev
 check "monitor prints one line per status frame" 0 "^ +[0-9.]+ mode IDLE.*rx rejected.*omega" -- $ctl monitor --count 3
 lines=$($ctl monitor --count 3 | wc -l)
 check "monitor --count 3 prints 3 lines" 0 "^3$" -- echo "$lines"
+check "boot without --flash: no FirmwareBootReport, exit 1" 1 "no FirmwareBootReport" -- $ctl boot
 kill $fw; wait $fw
 
 # Key provisioning (host_sim/can/README.md).
@@ -85,6 +87,8 @@ sleep 1
 check "after a restart: the key from flash, a new boot epoch" 0 "auth READY epoch 3 " -- $kctl status
 check "after a restart: the saved parameter is in force" 0 "^lf.kp_x = 3.5 " -- $kctl param get lf.kp_x
 check "param store reports the record loaded at boot" 0 "^parameter store: stored, sequence 1$" -- $kctl param store
+fp=$($kctl key | grep -o "0x[0-9A-F]*")
+check "mht_ctl boot: the reset reason and the installed key by the fingerprint mht_ctl key prints" 0 "^last reset: power-on .* \| key: present, fingerprint $fp \| provision strap: not set$" -- $kctl boot
 check "the development key is refused on this robot (its session does not verify), exit 1" 1 "does not verify with this key" -- $ctl param set lf.kp_x 4.5
 check "and the value is unchanged" 0 "^lf.kp_x = 3.5 " -- $kctl param get lf.kp_x
 kill $fw; wait $fw
