@@ -105,16 +105,24 @@ public:
         constexpr int64_t kHalf = int64_t{1} << 15;
         int64_t quotient = 0;
         if (primed_) {
-            quotient = int64_t{(x - last_).raw()} * c.inverse_dt.raw();
-            quotient = quotient > kLimit ? kLimit : (quotient < -kLimit ? -kLimit : quotient);
+            quotient = int64_t{q16_raw::opaque((x - last_).raw())} * q16_raw::opaque(c.inverse_dt.raw());
+            // Inside the limit iff the high word is in [-2^13, 2^13): one compare on the
+            // common path; the exact clamp otherwise.
+            const auto hi = static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(quotient) >> 32));
+            if (static_cast<uint32_t>(hi) + 8192u >= 16384u) {
+                quotient = quotient > kLimit ? kLimit : (quotient < -kLimit ? -kLimit : quotient);
+            }
         }
         last_ = x;
         primed_ = true;
-        const int64_t gap_q16 = (quotient - state_q32_ + kHalf) >> 16;
-        state_q32_ += (gap_q16 * c.alpha_q32 + kHalf) >> 16;
+        // |quotient| <= 2^45 and |state| <= 2^45 + 2^16 (each step moves the state at most
+        // alpha <= 1 of the way to the quotient, plus half an LSB of Q16), so the gap in Q16
+        // is below 2^31 and the product with alpha a 32 x 33-bit one.
+        const auto gap_q16 = static_cast<int32_t>((quotient - state_q32_ + kHalf) >> 16);
+        state_q32_ += (q16_raw::mul_by_fraction(gap_q16, c.alpha_q32) + kHalf) >> 16;
         return value();
     }
-    constexpr Q16 value() const { return Q16::from_wide((state_q32_ + (int64_t{1} << 15)) >> 16); }
+    constexpr Q16 value() const { return Q16::from_raw(q16_raw::round_q32(state_q32_)); }
 
 private:
     bool primed_ = false;

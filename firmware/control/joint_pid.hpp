@@ -131,7 +131,9 @@ JointPidOutput<T> JointRatePid<T>::step(const JointPidParams<T>& p,
     JointPidOutput<T> out{};
     const T v_max = abs_of(p.max_voltage);
     const DerivativeCoefficients<T>(&coefficients)[kJointsPerLeg] = coefficients_.of(p);
-    for (int j = 0; j < kJointCount; ++j) {
+    const JointPidGains<T>* const gains[kJointsPerLeg] = {&p.hip, &p.knee, &p.wheel};
+    // kind = j % kJointsPerLeg (conventions.hpp numbering), stepped rather than divided.
+    for (int j = 0, kind = 0; j < kJointCount; ++j, kind = kind + 1 == kJointsPerLeg ? 0 : kind + 1) {
         JointState& s = joint_[j];
         if (!valid[j]) {
             s.acceleration.reprime();
@@ -139,12 +141,12 @@ JointPidOutput<T> JointRatePid<T>::step(const JointPidParams<T>& p,
             out.voltage[j] = zero<T>();
             continue;
         }
-        const JointPidGains<T>& g = p.gains(j);
+        const JointPidGains<T>& g = *gains[kind];
         const T error = rate_desired[j] - rate_measured[j];
         s.integral.add(clamp_term(g.ki * error), p.dt);
         s.integral.clamp_to(v_max);
         const T acceleration =
-            s.acceleration.update(rate_measured[j], coefficients[j % kJointsPerLeg]);
+            s.acceleration.update(rate_measured[j], coefficients[kind]);
         const T raw = clamp_term(g.kp * error) + s.integral.value() -
                       clamp_term(g.kd * acceleration);
         const ClampedValue<T> v = clamp_with_side(raw, v_max);

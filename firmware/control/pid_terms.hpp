@@ -75,10 +75,7 @@ public:
         }
     }
     // Rounded to nearest (ties toward +infinity, as Q16 multiplication rounds).
-    constexpr Q16 value() const {
-        return Q16::from_wide((sum_q32_ + (int64_t{1} << (Q16::kFracBits - 1))) >>
-                              Q16::kFracBits);
-    }
+    constexpr Q16 value() const { return Q16::from_raw(q16_raw::round_q32(sum_q32_)); }
 
 private:
     int64_t sum_q32_ = 0;

@@ -7,6 +7,8 @@
 //
 //   add(a, b) = sat(a + b)            sub(a, b) = sat(a - b)
 //   mul(a, b) = sat(floor((a * b + 2^15) / 2^16))   (round to nearest, ties toward +inf)
+//   round_q32(v) = sat(floor((v + 2^15) / 2^16))    (a Q32.32 value to Q16, as mul rounds)
+//   mul_by_fraction(a, b) = a * b, exact, for 0 <= b <= 2^32 (a Q0.32 fraction)
 // where sat() clamps to [INT32_MIN, INT32_MAX], evaluated on exact integers.
 //
 // Why inline asm for the product: GCC widens a multiply to 64x64 (UMULL + 2 MLA + fix-ups)
@@ -80,6 +82,27 @@ constexpr int32_t opaque(int32_t v) {
     if (!__builtin_is_constant_evaluated()) return opaque_dsp(v);
 #endif
     return v;
+}
+
+// sat(floor((v + 2^15) / 2^16)): a Q32.32 value (an exact sum or state) rounded to Q16, ties
+// toward +infinity as mul() rounds. The fit test reads the words the M4 holds (v >> 16 fits
+// iff bits 47..63 of v + 2^15 all equal bit 47, the result's sign), so the path that fits is
+// an add with carry, a funnel shift and one compare instead of two 64-bit range compares.
+constexpr int32_t round_q32(int64_t v) {
+    const uint64_t u = static_cast<uint64_t>(v) + (uint64_t{1} << 15);
+    const auto r = static_cast<int32_t>(static_cast<uint32_t>(u >> 16));
+    const auto hi = static_cast<int32_t>(static_cast<uint32_t>(u >> 32));
+    if ((hi >> 15) == (r >> 31)) return r;
+    return v < 0 ? INT32_MIN : INT32_MAX;  // v's sign: u wraps for v within 2^15 of INT64_MAX
+}
+
+// a * b for b in [0, 2^32] (a Q0.32 fraction up to 1), exact: one SMULL of b's low word read
+// as signed, plus a * 2^32 when that word stood for b - 2^32. GCC emits a 64x64 multiply
+// (three multiplies) for an int64 operand it cannot bound.
+constexpr int64_t mul_by_fraction(int32_t a, int64_t b) {
+    const auto lo = static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(b)));
+    const int64_t p = int64_t{opaque(a)} * opaque(lo);
+    return b > INT32_MAX ? p + int64_t{a} * (int64_t{1} << 32) : p;
 }
 
 constexpr int32_t add(int32_t a, int32_t b) {

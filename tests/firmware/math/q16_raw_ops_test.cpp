@@ -92,4 +92,44 @@ TEST(Q16RawOps, MultiplyMatchesWideReferenceAcrossCarriesAndRails) {
     EXPECT_GT(checked, 60000);
 }
 
+// round_q32: a Q32.32 value to Q16, floor((v + 2^15) / 2^16) saturated, against 128-bit
+// arithmetic at the rounding ties, at the edges of the word test (bits 47..63) and at the rails.
+TEST(Q16RawOps, RoundQ32RoundsTiesUpAndSaturatesExactlyAtTheRails) {
+    static_assert(raw::round_q32(int64_t{3} << 15) == 2, "1.5 LSB rounds up to 2");
+    static_assert(raw::round_q32(-(int64_t{3} << 15)) == -1, "-1.5 LSB rounds up to -1");
+    auto reference = [](int64_t v) {
+        const __int128 r = (static_cast<__int128>(v) + 0x8000) >> 16;
+        return r > INT32_MAX ? INT32_MAX : (r < INT32_MIN ? INT32_MIN : static_cast<int32_t>(r));
+    };
+    const int64_t top = int64_t{INT32_MAX} * 65536;  // the largest value that rounds to INT32_MAX
+    const int64_t bottom = int64_t{INT32_MIN} * 65536;
+    const int64_t edges[] = {0, 1, -1, 0x7FFF, 0x8000, -0x8000, -0x8001, top, top + 0x7FFF, top + 0x8000,
+                             bottom, bottom - 0x8000, bottom - 0x8001, int64_t{1} << 47, -(int64_t{1} << 47),
+                             INT64_MAX - 0x8000, INT64_MAX, INT64_MIN, INT64_MIN + 1};
+    for (int64_t v : edges) EXPECT_EQ(raw::round_q32(v), reference(v)) << v;
+    EXPECT_EQ(raw::round_q32(top + 0x7FFF), INT32_MAX);
+    EXPECT_EQ(raw::round_q32(top + 0x8000), INT32_MAX) << "one past the top saturates";
+    EXPECT_EQ(raw::round_q32(bottom - 0x8000), INT32_MIN) << "exactly the bottom rail, rounded up";
+    EXPECT_EQ(raw::round_q32(bottom - 0x8001), INT32_MIN) << "below the bottom saturates";
+    uint64_t x = 0x9E3779B97F4A7C15u;  // xorshift over the whole int64 range and scaled ranges
+    for (int i = 0; i < 200000; ++i) {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        const auto v = static_cast<int64_t>(x) >> (i % 20);
+        ASSERT_EQ(raw::round_q32(v), reference(v)) << v;
+    }
+}
+
+// mul_by_fraction(a, b) = a * b exactly for b in [0, 2^32]: the two halves of b's range (its
+// low word read as signed or not) and the ends.
+TEST(Q16RawOps, MultiplyByFractionIsExactOverTheWholeFractionRange) {
+    static_assert(raw::mul_by_fraction(-3, int64_t{1} << 32) == -(int64_t{3} << 32), "b = 1");
+    const int64_t fractions[] = {0, 1, 0x7FFFFFFF, 0x80000000, 0x80000001, 0xFFFFFFFF, int64_t{1} << 32, 42949673};
+    const int32_t values[] = {0, 1, -1, INT32_MAX, INT32_MIN, 0x40000000, -0x40000001, 12345, -98765};
+    for (int64_t b : fractions) {
+        for (int32_t a : values) EXPECT_EQ(raw::mul_by_fraction(a, b), int64_t{a} * b) << a << " * " << b;
+    }
+}
+
 }  // namespace
