@@ -38,8 +38,9 @@ LegState<T> leg_state(const LegGeometry<T>& g, const LegAngles<T>& q) {
     LegState<T> s;
     s.q = q;
     s.trig = leg_trig(q);
-    s.wheel = leg_forward(g, s.trig);
-    s.jacobian = leg_jacobian(g, s.trig);
+    const LegLinks<T> links = leg_links(g, s.trig);  // shared by FK and the Jacobian
+    s.wheel = leg_forward(links);
+    s.jacobian = leg_jacobian(links);
     return s;
 }
 

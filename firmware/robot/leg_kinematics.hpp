@@ -78,10 +78,28 @@ LegTrig<T> leg_trig(const LegAngles<T>& q) {
     return LegTrig<T>{hip.sin, hip.cos, shank.sin, shank.cos, sin(q.knee), cos(q.knee * num<T>(0.5))};
 }
 
+// The two links as vectors, L1 (sin q_h, cos q_h) and L2 (sin, cos)(q_h + q_k): the four
+// products FK and the Jacobian are both made of (the Jacobian's hip column is the FK point
+// turned by 90 degrees), so a caller wanting both forms them once.
+template <class T>
+struct LegLinks {
+    T thigh_sin{}, thigh_cos{};
+    T shank_sin{}, shank_cos{};
+};
+
+template <class T>
+LegLinks<T> leg_links(const LegGeometry<T>& g, const LegTrig<T>& t) {
+    return LegLinks<T>{g.thigh * t.sin_hip, g.thigh * t.cos_hip, g.shank * t.sin_leg, g.shank * t.cos_leg};
+}
+
+template <class T>
+LegPoint<T> leg_forward(const LegLinks<T>& l) {
+    return LegPoint<T>{l.thigh_sin + l.shank_sin, -l.thigh_cos - l.shank_cos};
+}
+
 template <class T>
 LegPoint<T> leg_forward(const LegGeometry<T>& g, const LegTrig<T>& t) {
-    return LegPoint<T>{g.thigh * t.sin_hip + g.shank * t.sin_leg,
-                       -(g.thigh * t.cos_hip) - g.shank * t.cos_leg};
+    return leg_forward(leg_links(g, t));
 }
 
 template <class T>
@@ -89,12 +107,15 @@ LegPoint<T> leg_forward(const LegGeometry<T>& g, const LegAngles<T>& q) {
     return leg_forward(g, leg_trig(q));
 }
 
+// Knee column: d(x, z) / d(q_h + q_k) = L2 (cos, sin)(q_h + q_k); the hip column adds the thigh's.
+template <class T>
+LegJacobian<T> leg_jacobian(const LegLinks<T>& l) {
+    return LegJacobian<T>{l.thigh_cos + l.shank_cos, l.shank_cos, l.thigh_sin + l.shank_sin, l.shank_sin};
+}
+
 template <class T>
 LegJacobian<T> leg_jacobian(const LegGeometry<T>& g, const LegTrig<T>& t) {
-    const T shank_x = g.shank * t.cos_leg;  // d x / d(q_h + q_k)
-    const T shank_z = g.shank * t.sin_leg;  // d z / d(q_h + q_k)
-    return LegJacobian<T>{g.thigh * t.cos_hip + shank_x, shank_x, g.thigh * t.sin_hip + shank_z,
-                          shank_z};
+    return leg_jacobian(leg_links(g, t));
 }
 
 // L1 L2 sin(q_k), from the angle rather than from the entries (no cancellation in Q16).
