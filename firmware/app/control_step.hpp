@@ -104,7 +104,8 @@ void ControlStep<T, Probe>::stop() {
 template <class T, class Probe>
 void ControlStep<T, Probe>::run(const StepInputs<T>& in, StepOutputs<T>& out) {
     Probe::begin();
-    out = StepOutputs<T>{};
+    // Every field of `out` is written below (the stop path clears what it does not set), so
+    // it is not zeroed first.
     const Mode previous = machine_.mode();
     const InputHealth& health = monitor_.observe(in, params_, timeouts_);
     Probe::end(StageId::Inputs);
@@ -123,6 +124,11 @@ void ControlStep<T, Probe>::run(const StepInputs<T>& in, StepOutputs<T>& out) {
     out.status.fault = machine_.fault();
     if (!is_active(mode) || health.bus_hold) {
         stop();
+        for (T& v : out.voltage) v = zero<T>();
+        out.status.limit_flags = 0;
+        const PostureEstimate<T> posture = out.telemetry.posture;
+        out.telemetry = Telemetry<T>{};
+        out.telemetry.posture = posture;
         Probe::end(StageId::Inputs);
         return;
     }
