@@ -9,7 +9,8 @@
 //   mul(a, b) = sat(floor((a * b + 2^15) / 2^16))   (round to nearest, ties toward +inf)
 //   round_q32(v) = sat(floor((v + 2^15) / 2^16))    (a Q32.32 value to Q16, as mul rounds)
 //   mul_by_fraction(a, b) = a * b, exact, for 0 <= b <= 2^32 (a Q0.32 fraction)
-// where sat() clamps to [INT32_MIN, INT32_MAX], evaluated on exact integers.
+// where sat() clamps to [INT32_MIN, INT32_MAX], evaluated on exact integers. Operands the
+// optimiser knows take the portable form, so constants fold instead of running the asm.
 //
 // Why inline asm for the product: GCC widens a multiply to 64x64 (UMULL + 2 MLA + fix-ups)
 // when it can prove an operand's sign, and it builds the saturation from 64-bit compares;
@@ -105,23 +106,29 @@ constexpr int64_t mul_by_fraction(int32_t a, int64_t b) {
     return b > INT32_MAX ? p + int64_t{a} * (int64_t{1} << 32) : p;
 }
 
+#if MHT_Q16_ARM_DSP
+// Both operands known to the optimiser (a negated constant limit, say): the portable form,
+// which it folds to a constant; the asm would be executed every time.
+__attribute__((always_inline)) inline bool folds(int32_t a, int32_t b) { return __builtin_constant_p(a) && __builtin_constant_p(b); }
+#endif
+
 constexpr int32_t add(int32_t a, int32_t b) {
 #if MHT_Q16_ARM_DSP
-    if (!__builtin_is_constant_evaluated()) return add_dsp(a, b);
+    if (!__builtin_is_constant_evaluated() && !folds(a, b)) return add_dsp(a, b);
 #endif
     return add_portable(a, b);
 }
 
 constexpr int32_t sub(int32_t a, int32_t b) {
 #if MHT_Q16_ARM_DSP
-    if (!__builtin_is_constant_evaluated()) return sub_dsp(a, b);
+    if (!__builtin_is_constant_evaluated() && !folds(a, b)) return sub_dsp(a, b);
 #endif
     return sub_portable(a, b);
 }
 
 constexpr int32_t mul(int32_t a, int32_t b) {
 #if MHT_Q16_ARM_DSP
-    if (!__builtin_is_constant_evaluated()) return mul_dsp(a, b);
+    if (!__builtin_is_constant_evaluated() && !folds(a, b)) return mul_dsp(a, b);
 #endif
     return mul_portable(a, b);
 }
