@@ -7,7 +7,10 @@
 //
 //   add(a, b) = sat(a + b)            sub(a, b) = sat(a - b)
 //   mul(a, b) = sat(floor((a * b + 2^15) / 2^16))   (round to nearest, ties toward +inf)
-// where sat() clamps to [INT32_MIN, INT32_MAX], evaluated on exact integers.
+//   round_q32(v) = sat(floor((v + 2^15) / 2^16))    (a Q32.32 value to Q16, as mul rounds)
+//   mul_by_fraction(a, b) = a * b, exact, for 0 <= b <= 2^32 (a Q0.32 fraction)
+// where sat() clamps to [INT32_MIN, INT32_MAX], evaluated on exact integers. Operands the
+// optimiser knows take the portable form, so constants fold instead of running the asm.
 //
 // Why inline asm for the product: GCC widens a multiply to 64x64 (UMULL + 2 MLA + fix-ups)
 // when it can prove an operand's sign, and it builds the saturation from 64-bit compares;
@@ -82,23 +85,50 @@ constexpr int32_t opaque(int32_t v) {
     return v;
 }
 
+// sat(floor((v + 2^15) / 2^16)): a Q32.32 value (an exact sum or state) rounded to Q16, ties
+// toward +infinity as mul() rounds. The fit test reads the words the M4 holds (v >> 16 fits
+// iff bits 47..63 of v + 2^15 all equal bit 47, the result's sign), so the path that fits is
+// an add with carry, a funnel shift and one compare instead of two 64-bit range compares.
+constexpr int32_t round_q32(int64_t v) {
+    const uint64_t u = static_cast<uint64_t>(v) + (uint64_t{1} << 15);
+    const auto r = static_cast<int32_t>(static_cast<uint32_t>(u >> 16));
+    const auto hi = static_cast<int32_t>(static_cast<uint32_t>(u >> 32));
+    if ((hi >> 15) == (r >> 31)) return r;
+    return v < 0 ? INT32_MIN : INT32_MAX;  // v's sign: u wraps for v within 2^15 of INT64_MAX
+}
+
+// a * b for b in [0, 2^32] (a Q0.32 fraction up to 1), exact: one SMULL of b's low word read
+// as signed, plus a * 2^32 when that word stood for b - 2^32. GCC emits a 64x64 multiply
+// (three multiplies) for an int64 operand it cannot bound.
+constexpr int64_t mul_by_fraction(int32_t a, int64_t b) {
+    const auto lo = static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(b)));
+    const int64_t p = int64_t{opaque(a)} * opaque(lo);
+    return b > INT32_MAX ? p + int64_t{a} * (int64_t{1} << 32) : p;
+}
+
+#if MHT_Q16_ARM_DSP
+// Both operands known to the optimiser (a negated constant limit, say): the portable form,
+// which it folds to a constant; the asm would be executed every time.
+__attribute__((always_inline)) inline bool folds(int32_t a, int32_t b) { return __builtin_constant_p(a) && __builtin_constant_p(b); }
+#endif
+
 constexpr int32_t add(int32_t a, int32_t b) {
 #if MHT_Q16_ARM_DSP
-    if (!__builtin_is_constant_evaluated()) return add_dsp(a, b);
+    if (!__builtin_is_constant_evaluated() && !folds(a, b)) return add_dsp(a, b);
 #endif
     return add_portable(a, b);
 }
 
 constexpr int32_t sub(int32_t a, int32_t b) {
 #if MHT_Q16_ARM_DSP
-    if (!__builtin_is_constant_evaluated()) return sub_dsp(a, b);
+    if (!__builtin_is_constant_evaluated() && !folds(a, b)) return sub_dsp(a, b);
 #endif
     return sub_portable(a, b);
 }
 
 constexpr int32_t mul(int32_t a, int32_t b) {
 #if MHT_Q16_ARM_DSP
-    if (!__builtin_is_constant_evaluated()) return mul_dsp(a, b);
+    if (!__builtin_is_constant_evaluated() && !folds(a, b)) return mul_dsp(a, b);
 #endif
     return mul_portable(a, b);
 }
