@@ -26,7 +26,10 @@ set(MHT_IO_SOURCES
     ${MHT_FW}/can/signal_codec.cpp
     ${MHT_FW}/security/boot_epoch.cpp
     ${MHT_FW}/security/command_auth.cpp
+    ${MHT_FW}/security/actuation_verifier.cpp
     ${MHT_FW}/security/command_mac.cpp
+    ${MHT_FW}/security/frame_mac.cpp
+    ${MHT_FW}/security/leader_auth.cpp
     ${MHT_FW}/security/key_provisioning.cpp
     ${MHT_FW}/security/key_record.cpp
     ${MHT_FW}/security/siphash.cpp
@@ -42,6 +45,7 @@ set(MHT_PARAMS_SOURCES
 set(MHT_APP_SOURCES
     ${MHT_FW}/app/app.cpp
     ${MHT_FW}/app/auth_service.cpp
+    ${MHT_FW}/app/frame_auth.cpp
     ${MHT_FW}/app/boot_report.cpp
     ${MHT_FW}/app/can_io.cpp
     ${MHT_FW}/app/command_auth_boot.cpp

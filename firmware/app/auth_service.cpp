@@ -1,5 +1,6 @@
 #include "firmware/app/auth_service.hpp"
 
+#include "firmware/security/frame_mac.hpp"
 #include "firmware/security/session_mac.hpp"
 
 namespace mht {
@@ -46,6 +47,8 @@ void AuthService::set_key(const security::SipHashKey& key, uint32_t epoch) {
     epoch_ = epoch;
     key_ = key;
     key_loaded_ = true;
+    node_key_ = security::derive_node_key(key);
+    ++key_generation_;
     if (epoch != 0) gate_.set_key(key, epoch);
 }
 

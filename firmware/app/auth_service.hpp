@@ -43,6 +43,13 @@ public:
     can::AuthState state() const;
     const security::AuthCounts& counts() const { return gate_.counts(); }
     uint32_t epoch() const { return epoch_; }
+    // The node key (frame_mac.hpp: derived from the key) for the in-frame authentication of
+    // JointVoltageCmd and LeaderMeasurement; valid when frame_keyed() (a key and an epoch).
+    bool frame_keyed() const { return gate_.has_key(); }
+    const security::SipHashKey& node_key() const { return node_key_; }
+    // +1 each time the key or epoch changes (boot, provisioning): the frame authenticator
+    // takes the new node key then.
+    uint32_t key_generation() const { return key_generation_; }
     // FirmwareAuthSession: what a console needs to sign for this boot; then its
     // FirmwareAuthSessionTag over the latest challenge's nonce (all zero without a key).
     void make_session(can::CanTransmitter& tx, can::CanFrame& frame) const;
@@ -63,6 +70,8 @@ private:
     bool key_loaded_ = false;  // set_key() was called (with or without an epoch)
     uint32_t epoch_ = 0;
     security::SipHashKey key_{};
+    security::SipHashKey node_key_{};
+    uint32_t key_generation_ = 0;
     uint64_t nonce_ = 0;
     bool session_due_ = false;
 };

@@ -9,8 +9,9 @@ constexpr uint16_t kFirmwareNode = static_cast<uint16_t>(1u << static_cast<int>(
 
 // One tick's worst case fits, so the voltage frames (last) are never cut off: read-backs, the
 // ParamSaveResult, four status frames, three telemetry frames and a rate-command frame per leg,
-// a voltage frame per leg. Five status frames: status, rx errors, auth errors, session, its tag.
-static_assert(CanIo::kMaxPendingReadbacks + 1 + 5 + 3 + kLegCount + kLegCount <= CanIo::kMaxTxFrames,
+// FreshnessSync and a voltage frame per leg. Six status frames: status, rx errors, auth errors,
+// session, its tag, FirmwareFrameAuth.
+static_assert(CanIo::kMaxPendingReadbacks + 1 + 6 + 3 + kLegCount + 1 + kLegCount <= CanIo::kMaxTxFrames,
               "make_frames() capacity");
 
 // params_'s scratch set is left unwritten on purpose (param_service.hpp).
@@ -18,6 +19,8 @@ static_assert(CanIo::kMaxPendingReadbacks + 1 + 5 + 3 + kLegCount + kLegCount <=
 CanIo::CanIo() : rx_(kFirmwareNode) {}
 
 can::RxStatus CanIo::receive(const can::CanFrame& frame, uint32_t now_us) {
+    // An unauthentic LeaderMeasurement never reaches the decoder, so it is never used.
+    if (!frame_auth_.admit(frame)) return can::RxStatus::Accepted;
     can::CanFrame released;
     switch (auth_.filter(frame, released, now_us)) {
         case AuthService::Verdict::Consumed:
@@ -83,8 +86,8 @@ void CanIo::fill_inputs(StepInputs<Q16>& in, uint32_t now_us) {
 int CanIo::make_frames(const StepOutputs<Q16>& out, uint32_t loop_time_us, can::CanFrame* frames, int capacity,
                        uint32_t now_us) {
     const int n = params_.make_frames(tx_, frames, capacity);
-    const TransmitSchedule::StatusSources sources{rx_.errors(), auth_, bus_off_events_, auth_.take_session_due(),
-                                                  now_us};
+    const TransmitSchedule::StatusSources sources{rx_.errors(), auth_, frame_auth_, bus_off_events_,
+                                                  auth_.take_session_due(), now_us};
     return n + schedule_.make_frames(out, loop_time_us, sources, tx_, frames + n, capacity - n);
 }
 

@@ -15,6 +15,7 @@
 
 #include "firmware/app/auth_service.hpp"
 #include "firmware/app/control_step.hpp"
+#include "firmware/app/frame_auth.hpp"
 #include "firmware/app/operator_input.hpp"
 #include "firmware/app/param_service.hpp"
 #include "firmware/app/sensor_inputs.hpp"
@@ -30,7 +31,7 @@ namespace mht {
 
 class CanIo {
 public:
-    static constexpr int kMaxTxFrames = 21;  // frames make_frames() can produce in one tick
+    static constexpr int kMaxTxFrames = 23;  // frames make_frames() can produce in one tick
     static constexpr int kMaxPendingReadbacks = ParamService::kMaxPendingReadbacks;
     static constexpr uint32_t kStatusPeriodTicks = TransmitSchedule::kStatusPeriodTicks;
     static constexpr uint32_t kTelemetryPeriodTicks = TransmitSchedule::kTelemetryPeriodTicks;
@@ -83,6 +84,10 @@ public:
     }
     can::AuthState auth_state() const { return auth_.state(); }
     const security::AuthCounts& auth_counts() const { return auth_.counts(); }
+    // LeaderMeasurement's in-frame authentication (frame_auth.hpp): refused frames return
+    // Accepted from receive() (like a refused command) and are counted here.
+    const security::FrameAuthCounts& leader_auth_counts() const { return frame_auth_.leader_counts(); }
+    uint32_t actuation_counter() const { return frame_auth_.counter(); }
     uint32_t auth_epoch() const { return auth_.epoch(); }
     // FirmwareAuthSession and its FirmwareAuthSessionTag (two frames).
     void make_auth_session(can::CanFrame* frames) {
@@ -105,6 +110,7 @@ private:
     can::CanReceiver rx_;
     can::CanTransmitter tx_;
     AuthService auth_;
+    FrameAuth frame_auth_{auth_};
     SensorInputs sensors_;
     OperatorInput operator_;
     ParamService params_;

@@ -7,6 +7,9 @@ using can::Kind;
 
 uint32_t saturating_add(uint32_t a, uint32_t b) { return a > UINT32_MAX - b ? UINT32_MAX : a + b; }
 uint32_t age(uint32_t now_us, uint32_t then_us) { return now_us - then_us; }
+// LeaderMeasurement's quality and age steps on the bus (tools/can/messages.py).
+constexpr uint32_t kLeaderQualityStep = 17;  // 15 * 17 = 255
+constexpr uint32_t kLeaderAgeStepUs = 8000;
 }  // namespace
 
 bool SensorInputs::on_frame(const can::RxResult& r, uint32_t now_us) {
@@ -51,18 +54,14 @@ bool SensorInputs::on_frame(const can::RxResult& r, uint32_t now_us) {
         case Kind::LeaderMeasurement: {
             can::LeaderMeasurementMsg m;
             r.read(m);
-            // Adding the 4-bit difference keeps every new image new (unless exactly 16 were lost).
-            const uint8_t seq4 = static_cast<uint8_t>(m.sequence & 0x0Fu);
-            if (!leader_seen_) {
-                leader_.sequence = seq4;
-            } else {
-                leader_.sequence += static_cast<uint32_t>((seq4 - leader_seq4_) & 0x0F);
-            }
-            leader_seq4_ = seq4;
+            // Every accepted frame is a new image: its freshness was strictly newer than the
+            // last one's (frame_auth.hpp), so the sequence counts accepted frames.
+            if (leader_seen_) ++leader_.sequence;
             leader_.range = m.range;
             leader_.bearing = m.bearing;
-            leader_.quality = m.quality;
-            leader_age_at_rx_us_ = static_cast<uint32_t>(m.age) * 1000u;
+            // The bus carries sixteenths (0 stays 0); the step's scale is 0..255.
+            leader_.quality = static_cast<uint8_t>(m.quality * kLeaderQualityStep);
+            leader_age_at_rx_us_ = static_cast<uint32_t>(m.age) * kLeaderAgeStepUs;
             leader_rx_us_ = now_us;
             leader_seen_ = true;
             return true;

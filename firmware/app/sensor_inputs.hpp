@@ -3,9 +3,10 @@
 //
 // A group is present once every frame of it has been accepted; its age is the oldest of its
 // frames' receive ages (so a leg that went silent makes the group stale, never a mix that
-// looks fresh). The leader's 4-bit frame sequence is extended to 32 bits (a new value is a new
-// camera image; the step only compares for change), and its age is the frame's
-// exposure-to-send age plus the time since receipt.
+// looks fresh). The leader's sequence counts accepted LeaderMeasurement frames (each one is a
+// new camera image: frame_auth.hpp accepts only strictly newer freshness; the step only
+// compares for change), and its age is the frame's exposure-to-send age plus the time since
+// receipt.
 #pragma once
 
 #include <cstdint>
@@ -43,7 +44,6 @@ private:
     LeaderMeasurement<Q16> leader_{};
     uint32_t leader_rx_us_ = 0;
     uint32_t leader_age_at_rx_us_ = 0;
-    uint8_t leader_seq4_ = 0;
     bool leader_seen_ = false;
 };
 

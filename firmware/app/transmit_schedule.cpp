@@ -29,6 +29,7 @@ int TransmitSchedule::make_frames(const StepOutputs<Q16>& out, uint32_t loop_tim
     if (status_due && room()) s.auth.make_errors(tx, frames[n++], s.now_us);
     if ((status_due || s.session_due) && room()) s.auth.make_session(tx, frames[n++]);
     if ((status_due || s.session_due) && room()) s.auth.make_session_tag(tx, frames[n++]);
+    if (status_due && room()) s.frame_auth.make_report(tx, frames[n++]);
     if (has_boot_report_ && tick_ % kBootReportPeriodTicks == kBootReportPhase && room()) {
         tx.encode(boot_report_, frames[n++]);
     }
@@ -56,10 +57,13 @@ int TransmitSchedule::make_frames(const StepOutputs<Q16>& out, uint32_t loop_tim
             tx.encode(rc, frames[n++], leg);
         }
     }
+    s.frame_auth.begin_tick();
+    if (room() && s.frame_auth.make_sync(tx, frames[n])) ++n;
     for (int leg = 0; leg < kLegCount && room(); ++leg) {
         can::JointVoltageCmdMsg v;
         for (int k = 0; k < kJointsPerLeg; ++k) v.voltage[k] = out.voltage[leg * kJointsPerLeg + k];
-        tx.encode(v, frames[n++], leg);
+        tx.encode(v, frames[n], leg);
+        s.frame_auth.sign_voltage(frames[n++]);
     }
     ++tick_;
     return n;

@@ -1,13 +1,15 @@
-// The transmit schedule: a tick's StepOutputs become frames. Status, rx errors, auth errors
-// and the auth session every status period (100 ms), the boot report (when set) every 1 s, telemetry (follow, motion, posture, then
-// each leg's rate commands FL..RR) every telemetry period (20 ms), then the four voltage
-// frames, FL..RR, last, so a lockstep plant can take JointVoltageCmd_RR as "this tick is
-// complete". Lockstep HIL: every report every tick.
+// The transmit schedule: a tick's StepOutputs become frames. Status, rx errors, auth errors,
+// the auth session and FirmwareFrameAuth every status period (100 ms), the boot report (when
+// set) every 1 s, telemetry (follow, motion, posture, then each leg's rate commands FL..RR)
+// every telemetry period (20 ms), then FreshnessSync when due (frame_auth.hpp) and the four
+// voltage frames, FL..RR, signed, last, so a lockstep plant can take JointVoltageCmd_RR as
+// "this tick is complete". Lockstep HIL: every report every tick.
 #pragma once
 
 #include <cstdint>
 
 #include "firmware/app/auth_service.hpp"
+#include "firmware/app/frame_auth.hpp"
 #include "firmware/can/can_frame.hpp"
 #include "firmware/can/can_transmitter.hpp"
 #include "firmware/can/rx_errors.hpp"
@@ -26,6 +28,7 @@ public:
     struct StatusSources {
         const can::RxErrorCounters& rx_errors;
         const AuthService& auth;
+        FrameAuth& frame_auth;  // signs the voltage frames, counts the tick
         uint32_t bus_off_events;
         bool session_due;  // an AuthChallenge came: the session and its tag this tick
         uint32_t now_us;   // for FirmwareAuthErrors.locked

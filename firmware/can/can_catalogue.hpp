@@ -35,38 +35,40 @@ inline constexpr const char* kNodeNames[kNodeCount] = {"FW", "LEG_FL", "LEG_FR",
 enum class Kind : uint8_t {
     Estop = 0,
     JointVoltageCmd = 1,
-    JointAngles = 2,
-    JointRates = 3,
-    ImuGyro = 4,
-    ImuAccel = 5,
-    LeaderMeasurement = 6,
-    ModeRequest = 7,
-    OperatorHeartbeat = 8,
-    FormationSetpoint = 9,
-    PostureSetpoint = 10,
-    ParamWrite = 11,
-    ParamRead = 12,
-    ParamReadback = 13,
-    ParamSave = 14,
-    ParamSaveResult = 15,
-    AuthTag = 16,
-    AuthTagExt = 17,
-    AuthChallenge = 18,
-    KeyProvision = 19,
-    FirmwareStatus = 20,
-    FirmwareRxErrors = 21,
-    FirmwareAuthErrors = 22,
-    FirmwareAuthSession = 23,
-    FirmwareAuthSessionTag = 24,
-    TelemetryFollow = 25,
-    TelemetryMotion = 26,
-    TelemetryPosture = 27,
-    TelemetryRateCmd = 28,
-    FirmwareBootReport = 29,
+    FreshnessSync = 2,
+    JointAngles = 3,
+    JointRates = 4,
+    ImuGyro = 5,
+    ImuAccel = 6,
+    LeaderMeasurement = 7,
+    ModeRequest = 8,
+    OperatorHeartbeat = 9,
+    FormationSetpoint = 10,
+    PostureSetpoint = 11,
+    ParamWrite = 12,
+    ParamRead = 13,
+    ParamReadback = 14,
+    ParamSave = 15,
+    ParamSaveResult = 16,
+    AuthTag = 17,
+    AuthTagExt = 18,
+    AuthChallenge = 19,
+    KeyProvision = 20,
+    FirmwareStatus = 21,
+    FirmwareRxErrors = 22,
+    FirmwareAuthErrors = 23,
+    FirmwareAuthSession = 24,
+    FirmwareAuthSessionTag = 25,
+    FirmwareFrameAuth = 26,
+    TelemetryFollow = 27,
+    TelemetryMotion = 28,
+    TelemetryPosture = 29,
+    TelemetryRateCmd = 30,
+    FirmwareBootReport = 31,
 };
-inline constexpr int kKindCount = 30;
-inline constexpr int kMessageCount = 42;
-inline constexpr int kSignalCount = 107;
+inline constexpr int kKindCount = 32;
+inline constexpr int kMessageCount = 44;
+inline constexpr int kSignalCount = 117;
 inline constexpr int kMaxSignalsPerMessage = 9;
 
 // CAN IDs by frame name.
@@ -76,6 +78,7 @@ inline constexpr uint16_t JointVoltageCmd_FL = 0x100;
 inline constexpr uint16_t JointVoltageCmd_FR = 0x101;
 inline constexpr uint16_t JointVoltageCmd_RL = 0x102;
 inline constexpr uint16_t JointVoltageCmd_RR = 0x103;
+inline constexpr uint16_t FreshnessSync = 0x104;
 inline constexpr uint16_t JointAngles_FL = 0x110;
 inline constexpr uint16_t JointAngles_FR = 0x111;
 inline constexpr uint16_t JointAngles_RL = 0x112;
@@ -105,6 +108,7 @@ inline constexpr uint16_t FirmwareRxErrors = 0x401;
 inline constexpr uint16_t FirmwareAuthErrors = 0x402;
 inline constexpr uint16_t FirmwareAuthSession = 0x403;
 inline constexpr uint16_t FirmwareAuthSessionTag = 0x404;
+inline constexpr uint16_t FirmwareFrameAuth = 0x405;
 inline constexpr uint16_t FirmwareBootReport = 0x408;
 inline constexpr uint16_t TelemetryFollow = 0x410;
 inline constexpr uint16_t TelemetryMotion = 0x411;
@@ -118,9 +122,14 @@ inline constexpr uint16_t TelemetryRateCmd_RR = 0x416;
 // name, unit, start bit, length, signed, type, raw min, raw max,
 // decode mul, decode shift, encode mul, encode shift, offset (Q16 raw)
 inline constexpr SignalSpec kSignals[kSignalCount] = {
-    {"voltage_hip", "V", 16, 16, true, SignalType::Q16, -30000, 30000, 549755814, 23, 1048576000, 36, 0},
-    {"voltage_knee", "V", 32, 16, true, SignalType::Q16, -30000, 30000, 549755814, 23, 1048576000, 36, 0},
-    {"voltage_wheel", "V", 48, 16, true, SignalType::Q16, -30000, 30000, 549755814, 23, 1048576000, 36, 0},
+    {"mac", "1", 0, 24, false, SignalType::Integer, 0, 16777215, 0, 0, 0, 0, 0},
+    {"freshness", "1", 24, 4, false, SignalType::Integer, 0, 15, 0, 0, 0, 0, 0},
+    {"voltage_hip", "V", 28, 12, true, SignalType::Q16, -2048, 2047, 687194767, 20, 838860800, 39, 0},
+    {"voltage_knee", "V", 40, 12, true, SignalType::Q16, -2048, 2047, 687194767, 20, 838860800, 39, 0},
+    {"voltage_wheel", "V", 52, 12, true, SignalType::Q16, -2048, 2047, 687194767, 20, 838860800, 39, 0},
+    {"mac", "1", 0, 24, false, SignalType::Integer, 0, 16777215, 0, 0, 0, 0, 0},
+    {"epoch", "1", 24, 8, false, SignalType::Integer, 0, 255, 0, 0, 0, 0, 0},
+    {"counter", "1", 32, 32, true, SignalType::Integer, -2147483647 - 1, 2147483647, 0, 0, 0, 0, 0},
     {"valid_hip", "1", 12, 1, false, SignalType::Bool, 0, 1, 0, 0, 0, 0, 0},
     {"valid_knee", "1", 13, 1, false, SignalType::Bool, 0, 1, 0, 0, 0, 0, 0},
     {"valid_wheel", "1", 14, 1, false, SignalType::Bool, 0, 1, 0, 0, 0, 0, 0},
@@ -138,11 +147,12 @@ inline constexpr SignalSpec kSignals[kSignalCount] = {
     {"accel_x", "m/s^2", 16, 16, true, SignalType::Q16, -32000, 32000, 549755814, 22, 1048576000, 37, 0},
     {"accel_y", "m/s^2", 32, 16, true, SignalType::Q16, -32000, 32000, 549755814, 22, 1048576000, 37, 0},
     {"accel_z", "m/s^2", 48, 16, true, SignalType::Q16, -32000, 32000, 549755814, 22, 1048576000, 37, 0},
-    {"sequence", "1", 12, 4, false, SignalType::Integer, 0, 15, 0, 0, 0, 0, 0},
-    {"range", "m", 16, 16, false, SignalType::Q16, 0, 60000, 549755814, 23, 1048576000, 36, 0},
-    {"bearing", "rad", 32, 16, true, SignalType::Q16, -31416, 31416, 879609302, 27, 655360000, 32, 0},
-    {"quality", "1", 48, 8, false, SignalType::Integer, 0, 255, 0, 0, 0, 0, 0},
-    {"age", "ms", 56, 8, false, SignalType::Integer, 0, 255, 0, 0, 0, 0, 0},
+    {"mac", "1", 0, 24, false, SignalType::Integer, 0, 16777215, 0, 0, 0, 0, 0},
+    {"freshness", "1", 24, 4, false, SignalType::Integer, 0, 15, 0, 0, 0, 0, 0},
+    {"range", "m", 28, 14, false, SignalType::Q16, 0, 15000, 549755814, 21, 1048576000, 38, 0},
+    {"bearing", "rad", 42, 13, true, SignalType::Q16, -3927, 3927, 879609302, 24, 655360000, 35, 0},
+    {"quality", "1", 55, 4, false, SignalType::Integer, 0, 15, 0, 0, 0, 0, 0},
+    {"age", "8 ms", 59, 5, false, SignalType::Integer, 0, 31, 0, 0, 0, 0, 0},
     {"mode", "1", 16, 8, false, SignalType::Enum, 1, 4, 0, 0, 0, 0, 0},
     {"turn_override", "1", 12, 1, false, SignalType::Bool, 0, 1, 0, 0, 0, 0, 0},
     {"controller", "1", 13, 1, false, SignalType::Enum, 0, 1, 0, 0, 0, 0, 0},
@@ -204,6 +214,10 @@ inline constexpr SignalSpec kSignals[kSignalCount] = {
     {"last_counter", "1", 32, 32, false, SignalType::Integer, 0, 2147483647, 0, 0, 0, 0, 0},
     {"mac_lo", "1", 0, 32, true, SignalType::Integer, -2147483647 - 1, 2147483647, 0, 0, 0, 0, 0},
     {"mac_hi", "1", 32, 32, true, SignalType::Integer, -2147483647 - 1, 2147483647, 0, 0, 0, 0, 0},
+    {"signing", "1", 0, 1, false, SignalType::Bool, 0, 1, 0, 0, 0, 0, 0},
+    {"leader_forged", "1", 1, 10, false, SignalType::Integer, 0, 1023, 0, 0, 0, 0, 0},
+    {"leader_replayed", "1", 11, 10, false, SignalType::Integer, 0, 1023, 0, 0, 0, 0, 0},
+    {"leader_accepted", "1", 21, 16, false, SignalType::Integer, 0, 65535, 0, 0, 0, 0, 0},
     {"e_x", "m", 0, 16, true, SignalType::Q16, -32768, 32767, 549755814, 23, 1048576000, 36, 0},
     {"e_y", "m", 16, 16, true, SignalType::Q16, -32768, 32767, 549755814, 23, 1048576000, 36, 0},
     {"v_cmd", "m/s", 32, 16, true, SignalType::Q16, -32768, 32767, 549755814, 23, 1048576000, 36, 0},
@@ -231,52 +245,54 @@ inline constexpr SignalSpec kSignals[kSignalCount] = {
 // kind, instance, class, sender, receiver mask, first signal, signal count
 inline constexpr MessageSpec kMessages[kMessageCount] = {
     {"Estop", 0x000, 2, true, false, false, 0, 0, 0, MessageClass::Safety, 7, 0x001F, 0, 0},
-    {"JointVoltageCmd_FL", 0x100, 8, true, false, false, 10, 1, 0, MessageClass::Actuation, 0, 0x0002, 0, 3},
-    {"JointVoltageCmd_FR", 0x101, 8, true, false, false, 10, 1, 1, MessageClass::Actuation, 0, 0x0004, 0, 3},
-    {"JointVoltageCmd_RL", 0x102, 8, true, false, false, 10, 1, 2, MessageClass::Actuation, 0, 0x0008, 0, 3},
-    {"JointVoltageCmd_RR", 0x103, 8, true, false, false, 10, 1, 3, MessageClass::Actuation, 0, 0x0010, 0, 3},
-    {"JointAngles_FL", 0x110, 8, true, false, false, 10, 2, 0, MessageClass::Actuation, 1, 0x0001, 3, 6},
-    {"JointAngles_FR", 0x111, 8, true, false, false, 10, 2, 1, MessageClass::Actuation, 2, 0x0001, 3, 6},
-    {"JointAngles_RL", 0x112, 8, true, false, false, 10, 2, 2, MessageClass::Actuation, 3, 0x0001, 3, 6},
-    {"JointAngles_RR", 0x113, 8, true, false, false, 10, 2, 3, MessageClass::Actuation, 4, 0x0001, 3, 6},
-    {"JointRates_FL", 0x120, 8, true, false, false, 10, 3, 0, MessageClass::Actuation, 1, 0x0001, 9, 3},
-    {"JointRates_FR", 0x121, 8, true, false, false, 10, 3, 1, MessageClass::Actuation, 2, 0x0001, 9, 3},
-    {"JointRates_RL", 0x122, 8, true, false, false, 10, 3, 2, MessageClass::Actuation, 3, 0x0001, 9, 3},
-    {"JointRates_RR", 0x123, 8, true, false, false, 10, 3, 3, MessageClass::Actuation, 4, 0x0001, 9, 3},
-    {"ImuGyro", 0x200, 8, true, false, false, 10, 4, 0, MessageClass::Measurement, 5, 0x0001, 12, 4},
-    {"ImuAccel", 0x201, 8, true, false, false, 10, 5, 0, MessageClass::Measurement, 5, 0x0001, 16, 4},
-    {"LeaderMeasurement", 0x210, 8, true, false, false, 33, 6, 0, MessageClass::Measurement, 6, 0x0001, 20, 5},
-    {"ModeRequest", 0x300, 3, true, false, true, 0, 7, 0, MessageClass::Operator, 7, 0x001F, 25, 1},
-    {"OperatorHeartbeat", 0x301, 2, true, true, true, 100, 8, 0, MessageClass::Operator, 7, 0x0001, 26, 0},
-    {"FormationSetpoint", 0x310, 6, true, true, true, 100, 9, 0, MessageClass::Operator, 7, 0x0001, 26, 4},
-    {"PostureSetpoint", 0x311, 8, true, true, true, 100, 10, 0, MessageClass::Operator, 7, 0x0001, 30, 4},
-    {"ParamWrite", 0x320, 7, true, false, true, 0, 11, 0, MessageClass::Operator, 7, 0x0001, 34, 2},
-    {"ParamRead", 0x321, 3, true, false, false, 0, 12, 0, MessageClass::Operator, 7, 0x0001, 36, 1},
-    {"ParamReadback", 0x322, 7, true, false, false, 0, 13, 0, MessageClass::Operator, 0, 0x0080, 37, 3},
-    {"ParamSave", 0x323, 2, true, false, true, 0, 14, 0, MessageClass::Operator, 7, 0x0001, 40, 1},
-    {"ParamSaveResult", 0x324, 8, true, false, false, 0, 15, 0, MessageClass::Operator, 0, 0x0080, 41, 4},
-    {"AuthTag", 0x3F0, 8, false, false, false, 0, 16, 0, MessageClass::Operator, 7, 0x0001, 45, 3},
-    {"AuthTagExt", 0x3F1, 8, false, false, false, 0, 17, 0, MessageClass::Operator, 7, 0x0001, 48, 3},
-    {"AuthChallenge", 0x3F2, 8, false, false, false, 0, 18, 0, MessageClass::Operator, 7, 0x0001, 51, 2},
-    {"KeyProvision", 0x3F8, 8, false, false, false, 0, 19, 0, MessageClass::Operator, 7, 0x0001, 53, 8},
-    {"FirmwareStatus", 0x400, 8, false, false, false, 100, 20, 0, MessageClass::Report, 0, 0x0080, 61, 6},
-    {"FirmwareRxErrors", 0x401, 8, false, false, false, 100, 21, 0, MessageClass::Report, 0, 0x0080, 67, 6},
-    {"FirmwareAuthErrors", 0x402, 8, false, false, false, 100, 22, 0, MessageClass::Report, 0, 0x0080, 73, 9},
-    {"FirmwareAuthSession", 0x403, 8, false, false, false, 100, 23, 0, MessageClass::Report, 0, 0x0080, 82, 2},
-    {"FirmwareAuthSessionTag", 0x404, 8, false, false, false, 100, 24, 0, MessageClass::Report, 0, 0x0080, 84, 2},
-    {"FirmwareBootReport", 0x408, 8, false, false, false, 1000, 29, 0, MessageClass::Report, 0, 0x0080, 102, 5},
-    {"TelemetryFollow", 0x410, 8, false, false, false, 20, 25, 0, MessageClass::Report, 0, 0x0080, 86, 4},
-    {"TelemetryMotion", 0x411, 8, false, false, false, 20, 26, 0, MessageClass::Report, 0, 0x0080, 90, 4},
-    {"TelemetryPosture", 0x412, 8, false, false, false, 20, 27, 0, MessageClass::Report, 0, 0x0080, 94, 5},
-    {"TelemetryRateCmd_FL", 0x413, 6, false, false, false, 20, 28, 0, MessageClass::Report, 0, 0x0080, 99, 3},
-    {"TelemetryRateCmd_FR", 0x414, 6, false, false, false, 20, 28, 1, MessageClass::Report, 0, 0x0080, 99, 3},
-    {"TelemetryRateCmd_RL", 0x415, 6, false, false, false, 20, 28, 2, MessageClass::Report, 0, 0x0080, 99, 3},
-    {"TelemetryRateCmd_RR", 0x416, 6, false, false, false, 20, 28, 3, MessageClass::Report, 0, 0x0080, 99, 3},
+    {"JointVoltageCmd_FL", 0x100, 8, false, false, false, 10, 1, 0, MessageClass::Actuation, 0, 0x0002, 0, 5},
+    {"JointVoltageCmd_FR", 0x101, 8, false, false, false, 10, 1, 1, MessageClass::Actuation, 0, 0x0004, 0, 5},
+    {"JointVoltageCmd_RL", 0x102, 8, false, false, false, 10, 1, 2, MessageClass::Actuation, 0, 0x0008, 0, 5},
+    {"JointVoltageCmd_RR", 0x103, 8, false, false, false, 10, 1, 3, MessageClass::Actuation, 0, 0x0010, 0, 5},
+    {"FreshnessSync", 0x104, 8, false, false, false, 100, 2, 0, MessageClass::Actuation, 0, 0x005E, 5, 3},
+    {"JointAngles_FL", 0x110, 8, true, false, false, 10, 3, 0, MessageClass::Actuation, 1, 0x0001, 8, 6},
+    {"JointAngles_FR", 0x111, 8, true, false, false, 10, 3, 1, MessageClass::Actuation, 2, 0x0001, 8, 6},
+    {"JointAngles_RL", 0x112, 8, true, false, false, 10, 3, 2, MessageClass::Actuation, 3, 0x0001, 8, 6},
+    {"JointAngles_RR", 0x113, 8, true, false, false, 10, 3, 3, MessageClass::Actuation, 4, 0x0001, 8, 6},
+    {"JointRates_FL", 0x120, 8, true, false, false, 10, 4, 0, MessageClass::Actuation, 1, 0x0001, 14, 3},
+    {"JointRates_FR", 0x121, 8, true, false, false, 10, 4, 1, MessageClass::Actuation, 2, 0x0001, 14, 3},
+    {"JointRates_RL", 0x122, 8, true, false, false, 10, 4, 2, MessageClass::Actuation, 3, 0x0001, 14, 3},
+    {"JointRates_RR", 0x123, 8, true, false, false, 10, 4, 3, MessageClass::Actuation, 4, 0x0001, 14, 3},
+    {"ImuGyro", 0x200, 8, true, false, false, 10, 5, 0, MessageClass::Measurement, 5, 0x0001, 17, 4},
+    {"ImuAccel", 0x201, 8, true, false, false, 10, 6, 0, MessageClass::Measurement, 5, 0x0001, 21, 4},
+    {"LeaderMeasurement", 0x210, 8, false, false, false, 33, 7, 0, MessageClass::Measurement, 6, 0x0001, 25, 6},
+    {"ModeRequest", 0x300, 3, true, false, true, 0, 8, 0, MessageClass::Operator, 7, 0x001F, 31, 1},
+    {"OperatorHeartbeat", 0x301, 2, true, true, true, 100, 9, 0, MessageClass::Operator, 7, 0x0001, 32, 0},
+    {"FormationSetpoint", 0x310, 6, true, true, true, 100, 10, 0, MessageClass::Operator, 7, 0x0001, 32, 4},
+    {"PostureSetpoint", 0x311, 8, true, true, true, 100, 11, 0, MessageClass::Operator, 7, 0x0001, 36, 4},
+    {"ParamWrite", 0x320, 7, true, false, true, 0, 12, 0, MessageClass::Operator, 7, 0x0001, 40, 2},
+    {"ParamRead", 0x321, 3, true, false, false, 0, 13, 0, MessageClass::Operator, 7, 0x0001, 42, 1},
+    {"ParamReadback", 0x322, 7, true, false, false, 0, 14, 0, MessageClass::Operator, 0, 0x0080, 43, 3},
+    {"ParamSave", 0x323, 2, true, false, true, 0, 15, 0, MessageClass::Operator, 7, 0x0001, 46, 1},
+    {"ParamSaveResult", 0x324, 8, true, false, false, 0, 16, 0, MessageClass::Operator, 0, 0x0080, 47, 4},
+    {"AuthTag", 0x3F0, 8, false, false, false, 0, 17, 0, MessageClass::Operator, 7, 0x0001, 51, 3},
+    {"AuthTagExt", 0x3F1, 8, false, false, false, 0, 18, 0, MessageClass::Operator, 7, 0x0001, 54, 3},
+    {"AuthChallenge", 0x3F2, 8, false, false, false, 0, 19, 0, MessageClass::Operator, 7, 0x0001, 57, 2},
+    {"KeyProvision", 0x3F8, 8, false, false, false, 0, 20, 0, MessageClass::Operator, 7, 0x0001, 59, 8},
+    {"FirmwareStatus", 0x400, 8, false, false, false, 100, 21, 0, MessageClass::Report, 0, 0x0080, 67, 6},
+    {"FirmwareRxErrors", 0x401, 8, false, false, false, 100, 22, 0, MessageClass::Report, 0, 0x0080, 73, 6},
+    {"FirmwareAuthErrors", 0x402, 8, false, false, false, 100, 23, 0, MessageClass::Report, 0, 0x0080, 79, 9},
+    {"FirmwareAuthSession", 0x403, 8, false, false, false, 100, 24, 0, MessageClass::Report, 0, 0x00DE, 88, 2},
+    {"FirmwareAuthSessionTag", 0x404, 8, false, false, false, 100, 25, 0, MessageClass::Report, 0, 0x0080, 90, 2},
+    {"FirmwareFrameAuth", 0x405, 8, false, false, false, 100, 26, 0, MessageClass::Report, 0, 0x0080, 92, 4},
+    {"FirmwareBootReport", 0x408, 8, false, false, false, 1000, 31, 0, MessageClass::Report, 0, 0x0080, 112, 5},
+    {"TelemetryFollow", 0x410, 8, false, false, false, 20, 27, 0, MessageClass::Report, 0, 0x0080, 96, 4},
+    {"TelemetryMotion", 0x411, 8, false, false, false, 20, 28, 0, MessageClass::Report, 0, 0x0080, 100, 4},
+    {"TelemetryPosture", 0x412, 8, false, false, false, 20, 29, 0, MessageClass::Report, 0, 0x0080, 104, 5},
+    {"TelemetryRateCmd_FL", 0x413, 6, false, false, false, 20, 30, 0, MessageClass::Report, 0, 0x0080, 109, 3},
+    {"TelemetryRateCmd_FR", 0x414, 6, false, false, false, 20, 30, 1, MessageClass::Report, 0, 0x0080, 109, 3},
+    {"TelemetryRateCmd_RL", 0x415, 6, false, false, false, 20, 30, 2, MessageClass::Report, 0, 0x0080, 109, 3},
+    {"TelemetryRateCmd_RR", 0x416, 6, false, false, false, 20, 30, 3, MessageClass::Report, 0, 0x0080, 109, 3},
 };
 
 // Index in kMessages of each kind's first instance, and its number of instances.
-inline constexpr uint8_t kKindFirstMessage[kKindCount] = {0, 1, 5, 9, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 35, 36, 37, 38, 34};
-inline constexpr uint8_t kKindInstanceCount[kKindCount] = {1, 4, 4, 4, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 4, 1};
+inline constexpr uint8_t kKindFirstMessage[kKindCount] = {0, 1, 5, 6, 10, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 37, 38, 39, 40, 36};
+inline constexpr uint8_t kKindInstanceCount[kKindCount] = {1, 4, 1, 4, 4, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 4, 1};
 
 static_assert(static_cast<int>(::mht::ModeRequest::Idle) == 1, "catalogue enum ModeRequest differs from the C++ enum");
 static_assert(static_cast<int>(::mht::ModeRequest::Posture) == 2, "catalogue enum ModeRequest differs from the C++ enum");
@@ -379,8 +395,10 @@ constexpr void pack(const EstopMsg&, SignalValues&) {
 constexpr void unpack(const SignalValues&, EstopMsg&) {
 }
 
-// JointVoltageCmd: Voltage command to the three joints of one leg, every control period.
+// JointVoltageCmd: Voltage command to the three joints of one leg, every control period. Authenticated in the frame (firmware/security/README.md, SecOC-like): no E2E, a 24-bit MAC and the low 4 bits of the firmware's actuation freshness counter.
 struct JointVoltageCmdMsg {
+    uint32_t mac{};  // 1, bits 0..23 of SipHash-2-4(node key, 'A', epoch, ID, freshness u32, bytes 3..7)
+    uint8_t freshness{};  // 1, low 4 bits of the actuation freshness counter (+1 per control tick, the same for the four legs of a tick)
     Q16 voltage[3]{};  // V, joint voltage; positive drives the joint angle positive [hip, knee, wheel]
 };
 template <>
@@ -388,14 +406,39 @@ struct KindOf<JointVoltageCmdMsg> {
     static constexpr Kind value = Kind::JointVoltageCmd;
 };
 constexpr void pack(const JointVoltageCmdMsg& m, SignalValues& v) {
-    v.value[0] = m.voltage[0].raw();
-    v.value[1] = m.voltage[1].raw();
-    v.value[2] = m.voltage[2].raw();
+    v.value[0] = static_cast<int32_t>(m.mac);
+    v.value[1] = static_cast<int32_t>(m.freshness);
+    v.value[2] = m.voltage[0].raw();
+    v.value[3] = m.voltage[1].raw();
+    v.value[4] = m.voltage[2].raw();
 }
 constexpr void unpack(const SignalValues& v, JointVoltageCmdMsg& m) {
-    m.voltage[0] = Q16::from_raw(v.value[0]);
-    m.voltage[1] = Q16::from_raw(v.value[1]);
-    m.voltage[2] = Q16::from_raw(v.value[2]);
+    m.mac = static_cast<uint32_t>(v.value[0]);
+    m.freshness = static_cast<uint8_t>(v.value[1]);
+    m.voltage[0] = Q16::from_raw(v.value[2]);
+    m.voltage[1] = Q16::from_raw(v.value[3]);
+    m.voltage[2] = Q16::from_raw(v.value[4]);
+}
+
+// FreshnessSync: The firmware's actuation freshness in full, authenticated: what a joint node or the vision node needs to (re)synchronise after a reboot (its own or the firmware's) or a gap of more than 15 ticks. Sent in the first tick and every 100 ms, before that tick's JointVoltageCmd frames; its counter is theirs.
+struct FreshnessSyncMsg {
+    uint32_t mac{};  // 1, bits 0..23 of SipHash-2-4(node key, 'F', epoch u32, counter u32)
+    uint8_t epoch{};  // 1, low 8 bits of the firmware's boot epoch (a receiver takes the nearest epoch at or above its own)
+    int32_t counter{};  // 1, the actuation freshness counter of this tick's JointVoltageCmd frames: a bit pattern, read it as u32
+};
+template <>
+struct KindOf<FreshnessSyncMsg> {
+    static constexpr Kind value = Kind::FreshnessSync;
+};
+constexpr void pack(const FreshnessSyncMsg& m, SignalValues& v) {
+    v.value[0] = static_cast<int32_t>(m.mac);
+    v.value[1] = static_cast<int32_t>(m.epoch);
+    v.value[2] = static_cast<int32_t>(m.counter);
+}
+constexpr void unpack(const SignalValues& v, FreshnessSyncMsg& m) {
+    m.mac = static_cast<uint32_t>(v.value[0]);
+    m.epoch = static_cast<uint8_t>(v.value[1]);
+    m.counter = static_cast<int32_t>(v.value[2]);
 }
 
 // JointAngles: Measured joint angles of one leg, sampled together with JointRates.
@@ -487,31 +530,34 @@ constexpr void unpack(const SignalValues& v, ImuAccelMsg& m) {
     m.accel[2] = Q16::from_raw(v.value[3]);
 }
 
-// LeaderMeasurement: Leader range and bearing from the vision system, one frame per camera image (30 fps).
+// LeaderMeasurement: Leader range and bearing from the vision system, one frame per camera image (30 fps). Authenticated in the frame (firmware/security/README.md): no E2E, a 24-bit MAC and the low 4 bits of its freshness (the firmware's actuation counter as the vision node tracks it from FreshnessSync); every accepted frame is a new image.
 struct LeaderMeasurementMsg {
-    uint8_t sequence{};  // 1, camera frame number mod 16: the same value means the same image
+    uint32_t mac{};  // 1, bits 0..23 of SipHash-2-4(node key, 'L', epoch, ID, freshness u32, bytes 3..7)
+    uint8_t freshness{};  // 1, low 4 bits of the freshness: the firmware's counter when the image was sent
     Q16 range{};  // m, horizontal range to the leader
     Q16 bearing{};  // rad, bearing, positive = leader to the left of the chassis x axis
-    uint8_t quality{};  // 1, tracker confidence, 0 = unusable ... 255 = best
-    uint8_t age{};  // ms, time from the camera exposure to this frame; 255 = 255 ms or more
+    uint8_t quality{};  // 1, tracker confidence, 0 = unusable ... 15 = best (the tracker's 0..255 rounded up to sixteenths: only 0 reads 0)
+    uint8_t age{};  // 8 ms, time from the camera exposure to this frame in 8 ms steps (rounded); 31 = 248 ms or more
 };
 template <>
 struct KindOf<LeaderMeasurementMsg> {
     static constexpr Kind value = Kind::LeaderMeasurement;
 };
 constexpr void pack(const LeaderMeasurementMsg& m, SignalValues& v) {
-    v.value[0] = static_cast<int32_t>(m.sequence);
-    v.value[1] = m.range.raw();
-    v.value[2] = m.bearing.raw();
-    v.value[3] = static_cast<int32_t>(m.quality);
-    v.value[4] = static_cast<int32_t>(m.age);
+    v.value[0] = static_cast<int32_t>(m.mac);
+    v.value[1] = static_cast<int32_t>(m.freshness);
+    v.value[2] = m.range.raw();
+    v.value[3] = m.bearing.raw();
+    v.value[4] = static_cast<int32_t>(m.quality);
+    v.value[5] = static_cast<int32_t>(m.age);
 }
 constexpr void unpack(const SignalValues& v, LeaderMeasurementMsg& m) {
-    m.sequence = static_cast<uint8_t>(v.value[0]);
-    m.range = Q16::from_raw(v.value[1]);
-    m.bearing = Q16::from_raw(v.value[2]);
-    m.quality = static_cast<uint8_t>(v.value[3]);
-    m.age = static_cast<uint8_t>(v.value[4]);
+    m.mac = static_cast<uint32_t>(v.value[0]);
+    m.freshness = static_cast<uint8_t>(v.value[1]);
+    m.range = Q16::from_raw(v.value[2]);
+    m.bearing = Q16::from_raw(v.value[3]);
+    m.quality = static_cast<uint8_t>(v.value[4]);
+    m.age = static_cast<uint8_t>(v.value[5]);
 }
 
 // ModeRequest: Operator mode request, acted on once per accepted frame. The joint nodes read Reset: it clears their own ESTOP latch.
@@ -870,7 +916,7 @@ constexpr void unpack(const SignalValues& v, FirmwareAuthErrorsMsg& m) {
     m.locked = v.value[8] != 0;
 }
 
-// FirmwareAuthSession: What a console needs to sign: this boot's epoch and the last accepted counter (a console starts, or resynchronises, at last_counter + 1). Trusted only with the FirmwareAuthSessionTag that follows it. Also sent at the next tick after an AuthChallenge.
+// FirmwareAuthSession: What a console needs to sign: this boot's epoch and the last accepted counter (a console starts, or resynchronises, at last_counter + 1). Trusted only with the FirmwareAuthSessionTag that follows it. Also sent at the next tick after an AuthChallenge. A joint or vision node that has no epoch yet takes from it only the epoch's bits above FreshnessSync's 8 (whose MAC then checks the whole).
 struct FirmwareAuthSessionMsg {
     uint32_t epoch{};  // 1, boot epoch the MACs cover (new every boot; 0 = none)
     uint32_t last_counter{};  // 1, counter of the last command accepted this boot (0 = none yet)
@@ -903,6 +949,30 @@ constexpr void pack(const FirmwareAuthSessionTagMsg& m, SignalValues& v) {
 constexpr void unpack(const SignalValues& v, FirmwareAuthSessionTagMsg& m) {
     m.mac[0] = static_cast<int32_t>(v.value[0]);
     m.mac[1] = static_cast<int32_t>(v.value[1]);
+}
+
+// FirmwareFrameAuth: The in-frame authentication of actuation and sensor frames: whether the firmware signs its JointVoltageCmd frames, and LeaderMeasurement frames refused since boot (saturating at 1023; never used).
+struct FirmwareFrameAuthMsg {
+    bool signing{};  // 1, the firmware holds the node key and an epoch: JointVoltageCmd and FreshnessSync are signed (otherwise their MAC is 0 and the joint nodes refuse them)
+    uint16_t leader_forged{};  // 1, LeaderMeasurement whose MAC is wrong for the freshness reconstructed around the firmware's counter (forged, or replayed more than 8 ticks late)
+    uint16_t leader_replayed{};  // 1, LeaderMeasurement with a right MAC but a freshness not above the last accepted one
+    uint16_t leader_accepted{};  // 1, LeaderMeasurement frames accepted since boot, mod 65536
+};
+template <>
+struct KindOf<FirmwareFrameAuthMsg> {
+    static constexpr Kind value = Kind::FirmwareFrameAuth;
+};
+constexpr void pack(const FirmwareFrameAuthMsg& m, SignalValues& v) {
+    v.value[0] = m.signing ? 1 : 0;
+    v.value[1] = static_cast<int32_t>(m.leader_forged);
+    v.value[2] = static_cast<int32_t>(m.leader_replayed);
+    v.value[3] = static_cast<int32_t>(m.leader_accepted);
+}
+constexpr void unpack(const SignalValues& v, FirmwareFrameAuthMsg& m) {
+    m.signing = v.value[0] != 0;
+    m.leader_forged = static_cast<uint16_t>(v.value[1]);
+    m.leader_replayed = static_cast<uint16_t>(v.value[2]);
+    m.leader_accepted = static_cast<uint16_t>(v.value[3]);
 }
 
 // TelemetryFollow: Leader-follower errors and commands.
@@ -1024,7 +1094,7 @@ constexpr void unpack(const SignalValues& v, FirmwareBootReportMsg& m) {
 }
 
 // X-macro over every message struct, for code that must handle each kind.
-#define MHT_CAN_FOR_EACH_MSG(X) X(EstopMsg) X(JointVoltageCmdMsg) X(JointAnglesMsg) X(JointRatesMsg) X(ImuGyroMsg) X(ImuAccelMsg) X(LeaderMeasurementMsg) X(ModeRequestMsg) X(OperatorHeartbeatMsg) X(FormationSetpointMsg) X(PostureSetpointMsg) X(ParamWriteMsg) X(ParamReadMsg) X(ParamReadbackMsg) X(ParamSaveMsg) X(ParamSaveResultMsg) X(AuthTagMsg) X(AuthTagExtMsg) X(AuthChallengeMsg) X(KeyProvisionMsg) X(FirmwareStatusMsg) X(FirmwareRxErrorsMsg) X(FirmwareAuthErrorsMsg) X(FirmwareAuthSessionMsg) X(FirmwareAuthSessionTagMsg) X(TelemetryFollowMsg) X(TelemetryMotionMsg) X(TelemetryPostureMsg) X(TelemetryRateCmdMsg) X(FirmwareBootReportMsg)
+#define MHT_CAN_FOR_EACH_MSG(X) X(EstopMsg) X(JointVoltageCmdMsg) X(FreshnessSyncMsg) X(JointAnglesMsg) X(JointRatesMsg) X(ImuGyroMsg) X(ImuAccelMsg) X(LeaderMeasurementMsg) X(ModeRequestMsg) X(OperatorHeartbeatMsg) X(FormationSetpointMsg) X(PostureSetpointMsg) X(ParamWriteMsg) X(ParamReadMsg) X(ParamReadbackMsg) X(ParamSaveMsg) X(ParamSaveResultMsg) X(AuthTagMsg) X(AuthTagExtMsg) X(AuthChallengeMsg) X(KeyProvisionMsg) X(FirmwareStatusMsg) X(FirmwareRxErrorsMsg) X(FirmwareAuthErrorsMsg) X(FirmwareAuthSessionMsg) X(FirmwareAuthSessionTagMsg) X(FirmwareFrameAuthMsg) X(TelemetryFollowMsg) X(TelemetryMotionMsg) X(TelemetryPostureMsg) X(TelemetryRateCmdMsg) X(FirmwareBootReportMsg)
 
 }  // namespace mht::can
 // clang-format on

@@ -26,7 +26,7 @@ namespace {
 constexpr uint32_t kControlRateHzInt = 1'000'000u / kControlPeriodUs;
 static_assert(kControlRateHzInt * kControlPeriodUs == 1'000'000u, "integral control rate");
 
-// Up to 21 frames in one tick (CanIo::kMaxTxFrames), 8 TX mailboxes: can_send waits for a
+// Up to 23 frames in one tick (CanIo::kMaxTxFrames), 8 TX mailboxes: can_send waits for a
 // free one (a frame takes ~135 us at 1 Mbit/s: 20 take ~2.7 ms), but never longer than this
 // in one tick, so a dead bus cannot stall the loop.
 constexpr uint32_t kTxBudgetUs = 3000;

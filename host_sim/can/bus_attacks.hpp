@@ -1,7 +1,8 @@
-// The bus attacker's attacks (mht_bus_attacker, issue 18 items 3, 5, 6, 7 and 10), each
+// The bus attacker's attacks (mht_bus_attacker, issue 18 items 3, 4, 5, 6, 7 and 10), each
 // against a running firmware on a CAN interface. An attack has two sides on two sockets: the
 // attacker (no key: sniffs and injects) and, where the attack is on the operator's commands,
-// a genuine console (OperatorConsole with the robot's key) whose commands must still work.
+// a genuine console (OperatorConsole with the robot's key) whose commands must still work
+// (item 4: the console's socket is also where a genuine joint node and vision node listen).
 // Each attack judges itself from what the firmware answers on the bus and says whether the
 // firmware held (defended) or the attack got through.
 #pragma once

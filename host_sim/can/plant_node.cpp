@@ -18,7 +18,14 @@ Q16 wrapped(Q16 angle) {
 }
 }  // namespace
 
-PlantNode::PlantNode(int heartbeat_ticks) : heartbeat_ticks_(std::max(1, heartbeat_ticks)), rx_(kPlantNodes) {}
+PlantNode::PlantNode(int heartbeat_ticks) : heartbeat_ticks_(std::max(1, heartbeat_ticks)), rx_(kPlantNodes) {
+    set_node_keys(kDevelopmentKey);
+}
+
+void PlantNode::set_node_keys(const security::SipHashKey& robot_key) {
+    for (security::ActuationVerifier& v : legs_auth_) v.set_robot_key(robot_key);
+    vision_.set_robot_key(robot_key);
+}
 
 int PlantNode::sensor_frames(const StepInputs<Q16>& in, int64_t tick, bool operator_alive, can::CanFrame* out) {
     // The operator's frames go first (lockstep: they belong to this tick) or, in real time,
@@ -64,18 +71,20 @@ int PlantNode::sensor_frames(const StepInputs<Q16>& in, int64_t tick, bool opera
         tx_.encode(m, ops[n_ops++]);
         sign();
     }
+    tick_ = static_cast<uint32_t>(tick);
     int n = 0;
     if (!operator_last_)
         for (int i = 0; i < n_ops; ++i) out[n++] = ops[i];
     if (in.leader.present && (!leader_sent_ || in.leader.value.sequence != leader_sequence_)) {
         can::LeaderMeasurementMsg m;
-        m.sequence = static_cast<uint8_t>(in.leader.value.sequence & 0x0Fu);
         m.range = in.leader.value.range;
         m.bearing = in.leader.value.bearing;
-        m.quality = in.leader.value.quality;
-        const uint32_t age_ms = (in.leader.age_us + 500u) / 1000u;
-        m.age = static_cast<uint8_t>(std::min<uint32_t>(age_ms, 255u));
-        tx_.encode(m, out[n++]);
+        // 0..255 to sixteenths, rounded up: only an unusable 0 reads 0.
+        m.quality = static_cast<uint8_t>((in.leader.value.quality + 16u) / 17u);
+        const uint32_t age_steps = (in.leader.age_us + 4000u) / 8000u;
+        m.age = static_cast<uint8_t>(std::min<uint32_t>(age_steps, 31u));
+        // Unsigned until the vision node has a FreshnessSync: the firmware would refuse it.
+        if (tx_.encode(m, out[n]) && vision_.sign(out[n], tick_)) ++n;
         leader_sent_ = true;
         leader_sequence_ = in.leader.value.sequence;
     }
@@ -136,12 +145,17 @@ void PlantNode::receive(const can::CanFrame& frame, uint32_t now_us) {
         case can::Kind::JointVoltageCmd: {
             can::JointVoltageCmdMsg m;
             r.read(m);
+            voltage_legs_ = static_cast<uint8_t>(voltage_legs_ | (1u << r.instance));
+            if (legs_auth_[r.instance].verify(frame) != security::FrameVerdict::Accepted) break;
             for (int k = 0; k < kJointsPerLeg; ++k)
                 outputs_.voltage[r.instance * kJointsPerLeg + k] = estop_ ? Q16{} : m.voltage[k];
-            voltage_legs_ = static_cast<uint8_t>(voltage_legs_ | (1u << r.instance));
             voltage_rx_us_[r.instance] = now_us;
             break;
         }
+        case can::Kind::FreshnessSync:
+            for (security::ActuationVerifier& v : legs_auth_) v.on_sync(frame);
+            vision_.on_sync(frame, tick_);
+            break;
         case can::Kind::FirmwareStatus: {
             can::FirmwareStatusMsg m;
             r.read(m);
@@ -156,6 +170,8 @@ void PlantNode::receive(const can::CanFrame& frame, uint32_t now_us) {
             can::FirmwareAuthSessionMsg m;
             r.read(m);
             signer_.on_session(m.epoch, m.last_counter);
+            for (security::ActuationVerifier& v : legs_auth_) v.on_epoch_hint(m.epoch);
+            vision_.on_epoch_hint(m.epoch);
             break;
         }
         case can::Kind::FirmwareAuthSessionTag: {

@@ -19,6 +19,8 @@
 #include "firmware/can/can_receiver.hpp"
 #include "firmware/can/can_transmitter.hpp"
 #include "firmware/math/q16.hpp"
+#include "firmware/security/actuation_verifier.hpp"
+#include "firmware/security/leader_auth.hpp"
 #include "host_sim/can/command_key.hpp"
 #include "host_sim/can/command_signer.hpp"
 
@@ -40,8 +42,12 @@ public:
     // firmware's authenticated FirmwareAuthSession (its boot announcement or the answer to
     // auth_challenge(); CommandSigner) or from set_auth_session() (in-process run).
     // Until it knows the epoch its commands go out untagged (the firmware refuses them).
+    // The joint nodes and the vision node hold the node key derived from it
+    // (firmware/security/frame_mac.hpp): each leg's node verifies its JointVoltageCmd frames
+    // (actuation_verifier.hpp) and the vision node signs LeaderMeasurement (leader_auth.hpp).
     void set_command_key(const security::SipHashKey& key) {
         signer_ = make_signer(key);
+        set_node_keys(key);
     }
     void set_auth_session(uint32_t epoch, uint32_t last_counter) { signer_.trust_session(epoch, last_counter); }
     bool auth_session_known() const { return signer_.ready(); }
@@ -88,6 +94,13 @@ public:
     // so a firmware or bus that keeps sending voltages after an ESTOP moves no joint.
     bool estop_latched() const { return estop_; }
 
+    // Each leg's in-frame check of its JointVoltageCmd frames: a refused frame drives nothing
+    // (the leg holds its last good command, 0 V after kActuatorTimeoutUs) but still counts
+    // for the lockstep tick.
+    const security::FrameAuthCounts& voltage_auth_counts(int leg) const { return legs_auth_[leg].counts(); }
+    const security::ActuationVerifier& leg_verifier(int leg) const { return legs_auth_[leg]; }
+    bool vision_synced() const { return vision_.ready(); }
+
     // Voltages, status and telemetry (joint rate commands included) as last received.
     const StepOutputs<Q16>& outputs() const { return outputs_; }
     const can::RxErrorCounters& rx_errors() const { return rx_.errors(); }
@@ -100,6 +113,10 @@ private:
         s.accept_boot_announcement(true);
         return s;
     }
+    void set_node_keys(const security::SipHashKey& robot_key);
+    security::ActuationVerifier legs_auth_[kLegCount];
+    security::LeaderSigner vision_;
+    uint32_t tick_ = 0;  // the last sensor_frames() tick: the vision node's clock
     can::CanTransmitter tx_;
     can::CanReceiver rx_;
     StepOutputs<Q16> outputs_{};

@@ -11,13 +11,13 @@ namespace mht::vision {
 
 can::LeaderMeasurementMsg leader_measurement_message(const TrackerMeasurement& m) {
     can::LeaderMeasurementMsg msg;
-    msg.sequence = static_cast<uint8_t>(static_cast<unsigned>(m.frame) % 16u);
-    msg.quality = m.quality;
+    // 0..255 to the bus's sixteenths, rounded up: only an unusable 0 reads 0.
+    msg.quality = static_cast<uint8_t>((m.quality + 16u) / 17u);
     if (m.valid()) {
         msg.range = Q16::from_double(m.range_m);
         msg.bearing = Q16::from_double(m.bearing_rad);
     }
-    msg.age = static_cast<uint8_t>(std::clamp(std::lround(m.latency_s * 1000.0), 0L, 255L));
+    msg.age = static_cast<uint8_t>(std::clamp(std::lround(m.latency_s * 1000.0 / 8.0), 0L, 31L));  // 8 ms steps
     return msg;
 }
 

@@ -1,8 +1,13 @@
 // Leader measurements as CAN frames, as the vision computer sends them to the firmware:
-// LeaderMeasurement (0x210, E2E-protected) encoded by the firmware's own codec
+// LeaderMeasurement (0x210) encoded by the firmware's own codec
 // (firmware/can/can_transmitter.hpp), so the bytes are exactly what the MCU decodes.
-//   sequence = frame number mod 16, range (1 mm steps, 0..60 m), bearing (0.1 mrad), quality
-//   (0 = no measurement: range and bearing are sent as 0), age = tracker latency in ms.
+//   range (4 mm steps, 0..60 m), bearing (0.8 mrad), quality (0..15, the tracker's 0..255
+//   rounded up to sixteenths; 0 = no measurement: range and bearing are sent as 0), age =
+//   tracker latency in 8 ms steps.
+// Not signed: the MAC and freshness fields are 0 (mht_tracker holds no node key and does not
+// listen for FreshnessSync), so a keyed firmware refuses these frames (counted in
+// FirmwareFrameAuth.leader_forged); the simulated vision node that feeds the firmware is
+// mht_plant's (host_sim/can/plant_node.hpp), which signs (firmware/security/leader_auth.hpp).
 // Frames go to a CanFrameOutput: a SocketCAN interface (vcan0, can0) or a candump -L log.
 #pragma once
 

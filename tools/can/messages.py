@@ -141,11 +141,32 @@ MESSAGES = [
             []),
 
     # ---- actuation: commands to the joint drivers, then their feedback -------------------
-    message("JointVoltageCmd", 0x100, 8, "actuation", "FW", ["LEG_{i}"], 10, True,
-            "Voltage command to the three joints of one leg, every control period.",
-            [q16("voltage", 16, 16, True, "0.001", "V", -30, 30,
+    message("JointVoltageCmd", 0x100, 8, "actuation", "FW", ["LEG_{i}"], 10, False,
+            "Voltage command to the three joints of one leg, every control period. "
+            "Authenticated in the frame (firmware/security/README.md, SecOC-like): no E2E, a "
+            "24-bit MAC and the low 4 bits of the firmware's actuation freshness counter.",
+            [integer("mac", 0, 24, "1", 0, 16777215,
+                     "bits 0..23 of SipHash-2-4(node key, 'A', epoch, ID, freshness u32, "
+                     "bytes 3..7)"),
+             integer("freshness", 24, 4, "1", 0, 15,
+                     "low 4 bits of the actuation freshness counter (+1 per control tick, "
+                     "the same for the four legs of a tick)"),
+             q16("voltage", 28, 12, True, "0.01", "V", "-20.48", "20.47",
                  "joint voltage; positive drives the joint angle positive", names=JOINTS)],
             instances=LEGS),
+    message("FreshnessSync", 0x104, 8, "actuation", "FW", ALL_LEGS + ["VISION"], 100, False,
+            "The firmware's actuation freshness in full, authenticated: what a joint node or the "
+            "vision node needs to (re)synchronise after a reboot (its own or the firmware's) or "
+            "a gap of more than 15 ticks. Sent in the first tick and every 100 ms, before that "
+            "tick's JointVoltageCmd frames; its counter is theirs.",
+            [integer("mac", 0, 24, "1", 0, 16777215,
+                     "bits 0..23 of SipHash-2-4(node key, 'F', epoch u32, counter u32)"),
+             integer("epoch", 24, 8, "1", 0, 255,
+                     "low 8 bits of the firmware's boot epoch (a receiver takes the nearest "
+                     "epoch at or above its own)"),
+             integer("counter", 32, 32, "1", -2147483648, 2147483647,
+                     "the actuation freshness counter of this tick's JointVoltageCmd frames: "
+                     "a bit pattern, read it as u32", signed=True)]),
     message("JointAngles", 0x110, 8, "actuation", "LEG_{i}", ["FW"], 10, True,
             "Measured joint angles of one leg, sampled together with JointRates.",
             [flag("valid", 12, "encoder present and plausible", names=JOINTS),
@@ -171,18 +192,27 @@ MESSAGES = [
                      "ImuGyro"),
              q16("accel", 16, 16, True, "0.002", "m/s^2", -64, 64,
                  "specific force along the chassis axis", names=AXES)]),
-    message("LeaderMeasurement", 0x210, 8, "measurement", "VISION", ["FW"], 33, True,
+    message("LeaderMeasurement", 0x210, 8, "measurement", "VISION", ["FW"], 33, False,
             "Leader range and bearing from the vision system, one frame per camera image "
-            "(30 fps).",
-            [integer("sequence", 12, 4, "1", 0, 15,
-                     "camera frame number mod 16: the same value means the same image"),
-             q16("range", 16, 16, False, "0.001", "m", 0, 60, "horizontal range to the leader"),
-             q16("bearing", 32, 16, True, "0.0001", "rad", "-3.1416", "3.1416",
+            "(30 fps). Authenticated in the frame (firmware/security/README.md): no E2E, a "
+            "24-bit MAC and the low 4 bits of its freshness (the firmware's actuation counter "
+            "as the vision node tracks it from FreshnessSync); every accepted frame is a new "
+            "image.",
+            [integer("mac", 0, 24, "1", 0, 16777215,
+                     "bits 0..23 of SipHash-2-4(node key, 'L', epoch, ID, freshness u32, "
+                     "bytes 3..7)"),
+             integer("freshness", 24, 4, "1", 0, 15,
+                     "low 4 bits of the freshness: the firmware's counter when the image was "
+                     "sent"),
+             q16("range", 28, 14, False, "0.004", "m", 0, 60, "horizontal range to the leader"),
+             q16("bearing", 42, 13, True, "0.0008", "rad", "-3.1416", "3.1416",
                  "bearing, positive = leader to the left of the chassis x axis"),
-             integer("quality", 48, 8, "1", 0, 255,
-                     "tracker confidence, 0 = unusable ... 255 = best"),
-             integer("age", 56, 8, "ms", 0, 255,
-                     "time from the camera exposure to this frame; 255 = 255 ms or more")]),
+             integer("quality", 55, 4, "1", 0, 15,
+                     "tracker confidence, 0 = unusable ... 15 = best (the tracker's 0..255 "
+                     "rounded up to sixteenths: only 0 reads 0)"),
+             integer("age", 59, 5, "8 ms", 0, 31,
+                     "time from the camera exposure to this frame in 8 ms steps (rounded); "
+                     "31 = 248 ms or more")]),
 
     # ---- operator -------------------------------------------------------------------------
     message("ModeRequest", 0x300, 3, "operator", "OPERATOR", ["FW"] + ALL_LEGS, None, True,
@@ -334,11 +364,12 @@ MESSAGES = [
              flag("alarm", 62, "security event: a tag lockout happened since boot (latched)"),
              flag("locked", 63, "tags refused now: 8 forged tags within 1 s lock them out "
                   "for 1 s")]),
-    message("FirmwareAuthSession", 0x403, 8, "report", "FW", ["OPERATOR"], 100, False,
+    message("FirmwareAuthSession", 0x403, 8, "report", "FW", ["OPERATOR", "VISION"] + ALL_LEGS, 100, False,
             "What a console needs to sign: this boot's epoch and the last accepted counter "
             "(a console starts, or resynchronises, at last_counter + 1). Trusted only with the "
             "FirmwareAuthSessionTag that follows it. Also sent at the next tick after an "
-            "AuthChallenge.",
+            "AuthChallenge. A joint or vision node that has no epoch yet takes from it only "
+            "the epoch's bits above FreshnessSync's 8 (whose MAC then checks the whole).",
             [integer("epoch", 0, 32, "1", 0, 2147483647,
                      "boot epoch the MACs cover (new every boot; 0 = none)"),
              integer("last_counter", 32, 32, "1", 0, 2147483647,
@@ -350,6 +381,22 @@ MESSAGES = [
             [integer("mac", 0, 32, "1", -2147483648, 2147483647,
                      "MAC bits 0..31 and 32..63 (bit patterns)", signed=True,
                      names=["lo", "hi"])]),
+    message("FirmwareFrameAuth", 0x405, 8, "report", "FW", ["OPERATOR"], 100, False,
+            "The in-frame authentication of actuation and sensor frames: whether the firmware "
+            "signs its JointVoltageCmd frames, and LeaderMeasurement frames refused since boot "
+            "(saturating at 1023; never used).",
+            [flag("signing", 0, "the firmware holds the node key and an epoch: JointVoltageCmd "
+                  "and FreshnessSync are signed (otherwise their MAC is 0 and the joint nodes "
+                  "refuse them)"),
+             integer("leader_forged", 1, 10, "1", 0, 1023,
+                     "LeaderMeasurement whose MAC is wrong for the freshness reconstructed "
+                     "around the firmware's counter (forged, or replayed more than 8 ticks "
+                     "late)"),
+             integer("leader_replayed", 11, 10, "1", 0, 1023,
+                     "LeaderMeasurement with a right MAC but a freshness not above the last "
+                     "accepted one"),
+             integer("leader_accepted", 21, 16, "1", 0, 65535,
+                     "LeaderMeasurement frames accepted since boot, mod 65536")]),
     message("TelemetryFollow", 0x410, 8, "report", "FW", ["OPERATOR"], 20, False,
             "Leader-follower errors and commands.",
             [q16("e_x", 0, 16, True, "0.001", "m", "-32.768", "32.767",

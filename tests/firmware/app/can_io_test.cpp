@@ -12,6 +12,7 @@
 #include "firmware/can/can_transmitter.hpp"
 #include "firmware/can/message_table.hpp"
 #include "firmware/security/command_auth.hpp"
+#include "firmware/security/frame_mac.hpp"
 
 namespace {
 
@@ -48,6 +49,12 @@ struct Bus {
         CanFrame tags[2];
         const int n = security::make_auth_tags(kKey, kEpoch, f, ++counter, tags);
         for (int i = 0; i < n; ++i) io.receive(tags[i], now);
+    }
+    // A LeaderMeasurement as the vision node signs it (frame_mac.hpp), freshness as given.
+    CanFrame leader(const LeaderMeasurementMsg& m, uint32_t freshness) {
+        CanFrame f = frame(m);
+        security::sign_frame(security::derive_node_key(kKey), security::kLeaderMacDomain, kEpoch, freshness, f);
+        return f;
     }
     void sensors(CanIo& io, uint32_t now, double rate = 0.5, double accel_z = 9.81) {
         for (int leg = 0; leg < kLegCount; ++leg) {
@@ -112,39 +119,40 @@ TEST(CanIo, OneSilentLegMakesTheWholeJointGroupAge) {
     EXPECT_EQ(in.joints.age_us, 60000u);  // RR's frames are the oldest
 }
 
-TEST(CanIo, LeaderSequenceIsExtendedAcrossTheFourBitWrap) {
+TEST(CanIo, LeaderSequenceCountsAcceptedFramesAndQualityIsSixteenths) {
     CanIo io;
+    keyed(io);
     Bus bus;
     StepInputs<Q16> in;
     uint32_t previous = 0;
-    const uint8_t seq4[] = {13, 14, 15, 0, 1, 1, 3};  // 1 repeated (same image), 2 lost
-    const uint32_t expected_step[] = {0, 1, 1, 1, 1, 0, 2};
-    for (int i = 0; i < 7; ++i) {
+    for (uint32_t i = 0; i < 7; ++i) {
         LeaderMeasurementMsg m;
-        m.sequence = seq4[i];
         m.range = q(1.2);
-        m.quality = 200;
-        m.age = 40;
-        ASSERT_EQ(io.receive(bus.frame(m), 1000u * static_cast<uint32_t>(i)), RxStatus::Accepted);
-        io.fill_inputs(in, 1000u * static_cast<uint32_t>(i));
-        if (i > 0) EXPECT_EQ(in.leader.value.sequence - previous, expected_step[i]) << i;
+        m.quality = 12;
+        m.age = 5;
+        // Freshness 1..7 around the firmware's counter 0 (no tick yet): each one newer.
+        ASSERT_EQ(io.receive(bus.leader(m, i + 1), 1000u * i), RxStatus::Accepted);
+        io.fill_inputs(in, 1000u * i);
+        if (i > 0) EXPECT_EQ(in.leader.value.sequence - previous, 1u) << i;
         previous = in.leader.value.sequence;
     }
+    EXPECT_EQ(io.leader_auth_counts().accepted, 7u);
     EXPECT_NEAR(in.leader.value.range.to_double(), 1.2, 1e-3);
-    EXPECT_EQ(in.leader.value.quality, 200);
+    EXPECT_EQ(in.leader.value.quality, 12 * 17);
 }
 
 TEST(CanIo, LeaderAgeIsExposureToSendPlusTimeSinceReceipt) {
     CanIo io;
+    keyed(io);
     Bus bus;
     LeaderMeasurementMsg m;
-    m.quality = 100;
-    m.age = 37;  // ms
-    io.receive(bus.frame(m), 100000);
+    m.quality = 6;
+    m.age = 5;  // 8 ms steps: 40 ms
+    io.receive(bus.leader(m, 1), 100000);
     StepInputs<Q16> in;
     io.fill_inputs(in, 112000);
     ASSERT_TRUE(in.leader.present);
-    EXPECT_EQ(in.leader.age_us, 37000u + 12000u);
+    EXPECT_EQ(in.leader.age_us, 40000u + 12000u);
 }
 
 TEST(CanIo, OnlySetpointsAndHeartbeatsFeedTheCommandAge) {
@@ -309,9 +317,10 @@ TEST(CanIo, OutputsAtTheirPeriodsVoltagesLastInLegOrder) {
     EXPECT_EQ(telemetry_frames, 10);  // 20 ms over 200 ms
     io.set_report_every_tick(true);
     CanFrame frames[CanIo::kMaxTxFrames];
-    // Status, rx errors, auth errors, auth session and its tag; telemetry (3 + a rate-command
-    // frame per leg); voltages.
-    EXPECT_EQ(io.make_frames(out, 0, frames, CanIo::kMaxTxFrames), 5 + 3 + 4 + 4);
+    // Status, rx errors, auth errors, auth session and its tag, FirmwareFrameAuth; telemetry
+    // (3 + a rate-command frame per leg); FreshnessSync (the 21st tick: due in the first and
+    // every 10th after); voltages.
+    EXPECT_EQ(io.make_frames(out, 0, frames, CanIo::kMaxTxFrames), 6 + 3 + 4 + 1 + 4);
 }
 
 }  // namespace

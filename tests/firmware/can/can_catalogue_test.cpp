@@ -47,9 +47,26 @@ TEST(CanCatalogue, EverythingTheFirmwareActsOnAndEveryActuatorCommandIsProtected
         // AuthTag, AuthTagExt and KeyProvision carry their own check in all 8 bytes: the MAC
         // over the command and a fresh counter, the key's fingerprint (firmware/security/README.md).
         // AuthChallenge is a random nonce: every value is valid, and the firmware only answers it.
+        // JointVoltageCmd, LeaderMeasurement and FreshnessSync carry a 24-bit MAC in bits
+        // 0..23 in place of E2E (firmware/security/frame_mac.hpp), the first two then their
+        // 4-bit freshness in bits 24..27.
+        const bool in_frame_mac = kind_of(m) == Kind::JointVoltageCmd || kind_of(m) == Kind::LeaderMeasurement ||
+                                  kind_of(m) == Kind::FreshnessSync;
         const bool own_check = kind_of(m) == Kind::AuthTag || kind_of(m) == Kind::AuthTagExt ||
-                               kind_of(m) == Kind::AuthChallenge || kind_of(m) == Kind::KeyProvision;
+                               kind_of(m) == Kind::AuthChallenge || kind_of(m) == Kind::KeyProvision ||
+                               in_frame_mac;
         if (own_check) EXPECT_EQ(m.dlc, 8) << m.name;
+        if (in_frame_mac) {
+            const SignalSpec& mac = kSignals[m.first_signal];
+            EXPECT_EQ(mac.start_bit, 0) << m.name;
+            EXPECT_EQ(mac.length, 24) << m.name;
+            EXPECT_FALSE(m.e2e) << m.name;
+            if (kind_of(m) != Kind::FreshnessSync) {
+                const SignalSpec& fv = kSignals[m.first_signal + 1];
+                EXPECT_EQ(fv.start_bit, 24) << m.name;
+                EXPECT_EQ(fv.length, 4) << m.name;
+            }
+        }
         if ((to_firmware || command) && !own_check) EXPECT_TRUE(m.e2e) << m.name;
         if (m.e2e) EXPECT_GE(m.dlc, kE2EMinDlc) << m.name;
     }

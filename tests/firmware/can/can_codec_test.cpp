@@ -138,9 +138,9 @@ TEST(CanCodec, EncoderClampsToTheSignalRangeInsteadOfWrapping) {
     ASSERT_TRUE(tx.encode(cmd, f));
     JointVoltageCmdMsg back;
     ASSERT_TRUE(rx.decode(f, 0).read(back));
-    EXPECT_NEAR(back.voltage[0].to_double(), 30.0, 1e-4);
-    EXPECT_NEAR(back.voltage[1].to_double(), -30.0, 1e-4);
-    EXPECT_NEAR(back.voltage[2].to_double(), 30.0, 1e-4);
+    EXPECT_NEAR(back.voltage[0].to_double(), 20.47, 1e-4);
+    EXPECT_NEAR(back.voltage[1].to_double(), -20.48, 1e-4);
+    EXPECT_NEAR(back.voltage[2].to_double(), 20.47, 1e-4);
 }
 
 // The typed API of one kind: random in-range values through pack/unpack, encode, decode and
@@ -214,21 +214,24 @@ uint64_t frame_word(const CanFrame& f) {
 }
 
 // Layout and scale written out by hand, independent of the tables.
-TEST(CanCodecGolden, JointVoltageCommandIsMillivoltsLittleEndian) {
+TEST(CanCodecGolden, JointVoltageCommandIsTwelveBitTensOfMillivoltsAfterMacAndFreshness) {
     CanTransmitter tx;
     JointVoltageCmdMsg cmd;
-    cmd.voltage[0] = Q16::from_double(1.234);  // 1234 mV = 0x04D2
-    cmd.voltage[1] = Q16::from_double(-2.5);   // -2500 mV = 0xF63C
-    cmd.voltage[2] = Q16::from_double(12.0);   // 12000 mV = 0x2EE0
+    cmd.voltage[0] = Q16::from_double(1.234);  // 123 steps of 10 mV
+    cmd.voltage[1] = Q16::from_double(-2.5);   // -250
+    cmd.voltage[2] = Q16::from_double(12.0);   // 1200
+    cmd.mac = 0x123456;
+    cmd.freshness = 0xA;
     CanFrame f;
     ASSERT_TRUE(tx.encode(cmd, f, static_cast<int>(Leg::FR)));
     EXPECT_EQ(f.id, 0x101u);
     EXPECT_EQ(f.dlc, 8);
-    const uint8_t expected[8] = {f.data[0], 0x00, 0xD2, 0x04, 0x3C, 0xF6, 0xE0, 0x2E};
-    for (int i = 1; i < 8; ++i) EXPECT_EQ(f.data[i], expected[i]) << "byte " << i;
-    EXPECT_EQ(f.data[0], e2e_crc(f));
-    ASSERT_TRUE(tx.encode(cmd, f, static_cast<int>(Leg::FR)));
-    EXPECT_EQ(f.data[1], 0x01) << "alive counter advances per frame of that ID";
+    const uint64_t expected = uint64_t{0x123456} | (uint64_t{0xA} << 24) | (uint64_t{123} << 28) |
+                              (uint64_t{(1u << 12) - 250u} << 40) | (uint64_t{1200} << 52);
+    EXPECT_EQ(frame_word(f), expected);
+    CanFrame again;
+    ASSERT_TRUE(tx.encode(cmd, again, static_cast<int>(Leg::FR)));
+    EXPECT_EQ(frame_word(again), expected) << "no E2E: no alive counter moves";
 }
 
 TEST(CanCodecGolden, PostureSetpointPacksThirteenBitFieldsAcrossBytes) {
@@ -270,19 +273,20 @@ TEST(CanCodecGolden, LeaderMeasurementDecodesFromHandMadeBytes) {
     CanFrame f;
     f.id = 0x210;
     f.dlc = 8;
-    // sequence 9, range 2.5 m = 2500 mm (0x09C4), bearing -pi/2 = -15708 (0xC2A4), quality 200,
-    // age 40 ms; counter 3.
-    const uint8_t bytes[8] = {0, 0x93, 0xC4, 0x09, 0xA4, 0xC2, 200, 40};
-    for (int i = 0; i < 8; ++i) f.data[i] = bytes[i];
-    f.data[0] = e2e_crc(f);
+    // MAC 0xABCDEF, freshness 9, range 2.5 m = 625 steps of 4 mm, bearing -1.5704 rad = -1963
+    // steps of 0.8 mrad, quality 12 (sixteenths), age 5 (40 ms in 8 ms steps).
+    const uint64_t word = uint64_t{0xABCDEF} | (uint64_t{9} << 24) | (uint64_t{625} << 28) |
+                          (uint64_t{(1u << 13) - 1963u} << 42) | (uint64_t{12} << 55) | (uint64_t{5} << 59);
+    for (int i = 0; i < 8; ++i) f.data[i] = static_cast<uint8_t>(word >> (8 * i));
     CanReceiver rx(node_bit(Node::FW));
     LeaderMeasurementMsg m;
     ASSERT_TRUE(rx.decode(f, 0).read(m));
-    EXPECT_EQ(m.sequence, 9);
+    EXPECT_EQ(m.mac, 0xABCDEFu);
+    EXPECT_EQ(m.freshness, 9);
     EXPECT_NEAR(m.range.to_double(), 2.5, 1e-5);
-    EXPECT_NEAR(m.bearing.to_double(), -1.5708, 1e-5);
-    EXPECT_EQ(m.quality, 200);
-    EXPECT_EQ(m.age, 40);
+    EXPECT_NEAR(m.bearing.to_double(), -1.5704, 1e-5);
+    EXPECT_EQ(m.quality, 12);
+    EXPECT_EQ(m.age, 5);
 }
 
 TEST(CanCodecGolden, ModeRequestCarriesTheStepIoEnum) {

@@ -10,26 +10,23 @@
 #include "firmware/can/can_catalogue.hpp"
 #include "firmware/can/can_transmitter.hpp"
 #include "host_sim/can/plant_node.hpp"
+#include "tests/host_sim/can/signed_firmware.hpp"
 
 namespace {
 
 using mht::Q16;
 using mht::hostcan::PlantNode;
+using mht::hostcan::test::SignedFirmware;
 namespace can = mht::can;
 
 constexpr uint32_t kPeriodUs = 10000;
 constexpr double kCommandV = 5.0;  // what the (misbehaving) firmware keeps sending
 
-// Sends one tick's four JointVoltageCmd frames (kCommandV on every joint) at now_us.
-void send_voltages(PlantNode& node, can::CanTransmitter& fw, uint32_t now_us) {
+// Sends one tick's frames of the firmware (its four signed JointVoltageCmd frames, kCommandV on
+// every joint) at now_us.
+void send_voltages(PlantNode& node, SignedFirmware& fw, uint32_t now_us) {
     node.begin_tick();
-    for (int leg = 0; leg < mht::kLegCount; ++leg) {
-        can::JointVoltageCmdMsg m;
-        for (Q16& v : m.voltage) v = Q16::from_double(kCommandV);
-        can::CanFrame f;
-        ASSERT_TRUE(fw.encode(m, f, leg));
-        node.receive(f, now_us);
-    }
+    for (const can::CanFrame& f : fw.tick(kCommandV, now_us)) node.receive(f, now_us);
     node.expire_voltages(now_us);
 }
 
@@ -48,7 +45,8 @@ void send(PlantNode& node, can::CanTransmitter& tx, const Msg& msg, uint32_t now
 
 TEST(PlantNodeEstop, AnEstopFrameZeroesEveryJointWhateverVoltageFramesFollow) {
     PlantNode node(5);
-    can::CanTransmitter fw, op;
+    SignedFirmware fw;
+    can::CanTransmitter op;
     uint32_t now = 0;
     send_voltages(node, fw, now += kPeriodUs);
     ASSERT_NEAR(max_abs_voltage(node), kCommandV, 1e-3) << "before the ESTOP the nodes obey the firmware";
@@ -85,7 +83,8 @@ TEST(PlantNodeEstop, AnEstopFrameZeroesEveryJointWhateverVoltageFramesFollow) {
 // operator's): a corrupted Estop changes nothing.
 TEST(PlantNodeEstop, ACorruptedEstopFrameIsNotActedOn) {
     PlantNode node(5);
-    can::CanTransmitter fw, op;
+    SignedFirmware fw;
+    can::CanTransmitter op;
     can::CanFrame f;
     ASSERT_TRUE(op.encode(can::EstopMsg{}, f));
     f.data[0] ^= 0x5A;  // the CRC byte

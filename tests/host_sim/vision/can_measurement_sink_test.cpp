@@ -1,6 +1,7 @@
 // The tracker's CAN output decodes in the firmware's own receiver as the measurement it was:
-// range to 1 mm, bearing to 0.1 mrad, quality, sequence = frame mod 16, E2E accepted frame
-// after frame; the candump -L log holds the same bytes; SocketCAN fails cleanly without it.
+// range to 4 mm, bearing to 0.8 mrad (the catalogue's half steps), quality rounded up to
+// sixteenths (0 stays 0), age in 8 ms steps; the candump -L log holds the same bytes; SocketCAN
+// fails cleanly without it. (The tracker does not sign: leader_auth.hpp's test covers that.)
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -42,12 +43,11 @@ TEST(CanMeasurementSink, FirmwareReceiverDecodesWhatTheTrackerMeasured) {
         const can::RxResult r = firmware.decode(bus.frames[i], static_cast<uint32_t>(i * 33333));
         can::LeaderMeasurementMsg msg;
         ASSERT_TRUE(r.read(msg)) << "frame " << i << " rejected: status " << static_cast<int>(r.status);
-        EXPECT_EQ(msg.sequence, i % 16);
-        EXPECT_EQ(msg.quality, sent[i].quality);
-        EXPECT_EQ(msg.age, 4);
+        EXPECT_EQ(msg.quality, sent[i].quality == 0 ? 0 : (sent[i].quality + 16) / 17);
+        EXPECT_EQ(msg.age, 1);  // 4.2 ms to the nearest 8 ms
         if (sent[i].valid()) {
-            EXPECT_NEAR(msg.range.to_double(), sent[i].range_m, 0.0005 + 1e-5);
-            EXPECT_NEAR(msg.bearing.to_double(), sent[i].bearing_rad, 0.00005 + 1e-5);
+            EXPECT_NEAR(msg.range.to_double(), sent[i].range_m, 0.002 + 1e-5);
+            EXPECT_NEAR(msg.bearing.to_double(), sent[i].bearing_rad, 0.0004 + 1e-5);
         } else {
             EXPECT_EQ(msg.range.raw(), 0);
         }

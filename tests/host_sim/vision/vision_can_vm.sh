@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # mht_tracker --can on a real SocketCAN interface: inside the vcan VM (tools/vcan-vm) the
 # tracker tracks a synthetic sequence and sends LeaderMeasurement frames on vcan0 while
-# candump records them; one 0x210 frame per camera frame, 8 bytes each, sequence = frame mod 16.
+# candump records them; one 0x210 frame per camera frame, 8 bytes each, quality > 0 (the
+# tracker does not sign: MAC and freshness 0).
 # Usage: vision_can_vm.sh MHT_SYNTH_CAMERA MHT_TRACKER
 set -uo pipefail
 repo=$(cd "$(dirname "$0")/../../.." && pwd)
@@ -35,6 +36,7 @@ fail=0
 check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
 check "tracker in the VM exits 0" '[ $status -eq 0 ]'
 check "20 LeaderMeasurement frames on vcan0" '[ "$(grep -c " vcan0 210#[0-9A-F]\{16\}$" "$work/out/candump.log")" -eq 20 ]'
-# Sequence (bits 12..15: the high nibble of byte 1) counts frames mod 16; quality (byte 6) > 0.
-check "sequence and quality" 'grep " vcan0 210#" "$work/out/candump.log" | awk -F"#" "{ b1 = substr(\$2, 3, 2); q = substr(\$2, 13, 2); seq = int(index(\"0123456789ABCDEF\", substr(b1, 1, 1))) - 1; if (seq != n % 16 || q == \"00\") bad++; n++ } END { exit !(n == 20 && bad == 0) }"'
+# Quality: bits 55..58 (byte 6's top bit, byte 7's low 3 bits) > 0; MAC and freshness (bytes
+# 0..2, byte 3's low nibble) are 0 (unsigned).
+check "quality and unsigned" 'grep " vcan0 210#" "$work/out/candump.log" | awk -F"#" "{ d = \$2; b6 = index(\"0123456789ABCDEF\", substr(d, 13, 1)) - 1; b7 = (index(\"0123456789ABCDEF\", substr(d, 15, 1)) - 1) * 16 + index(\"0123456789ABCDEF\", substr(d, 16, 1)) - 1; q = int(b6 / 8) + (b7 % 8) * 2; if (q == 0 || substr(d, 1, 6) != \"000000\" || substr(d, 8, 1) != \"0\") bad++; n++ } END { exit !(n == 20 && bad == 0) }"'
 exit $fail
