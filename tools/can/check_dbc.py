@@ -28,11 +28,15 @@ DBC = os.path.join(gen_can.ROOT, gen_can.DBC_PATH)
 
 # (frame name, data bytes, {signal: expected physical value}); CRC bytes are not checked here.
 GOLDEN = [
-    ("JointVoltageCmd_FR", [0, 0x00, 0xD2, 0x04, 0x3C, 0xF6, 0xE0, 0x2E],
-     {"voltage_hip": "1.234", "voltage_knee": "-2.5", "voltage_wheel": "12"}),
-    ("LeaderMeasurement", [0, 0x93, 0xC4, 0x09, 0xA4, 0xC2, 200, 40],
-     {"e2e_counter": "3", "sequence": "9", "range": "2.5", "bearing": "-1.5708",
-      "quality": "200", "age": "40"}),
+    # MAC 0x123456, freshness 10, 1.23 V, -2.5 V, 12 V in 10 mV steps (12-bit fields from bit 28).
+    ("JointVoltageCmd_FR", [0x56, 0x34, 0x12, 0xBA, 0x07, 0x06, 0x0F, 0x4B],
+     {"mac": "1193046", "freshness": "10", "voltage_hip": "1.23", "voltage_knee": "-2.5",
+      "voltage_wheel": "12"}),
+    # MAC 0xABCDEF, freshness 9, 2.5 m (625 x 4 mm), -1.5704 rad (-1963 x 0.8 mrad), quality 12,
+    # age 5 (x 8 ms).
+    ("LeaderMeasurement", [0xEF, 0xCD, 0xAB, 0x19, 0x27, 0x54, 0x61, 0x2E],
+     {"mac": "11259375", "freshness": "9", "range": "2.5", "bearing": "-1.5704",
+      "quality": "12", "age": "5"}),
     ("FirmwareStatus", [0x05, 0x00, 0x05, 0x21, 0x00, 0xD2, 0x04, 0x07],
      {"mode": "5", "fault": "1280", "limit_flags": "33", "loop_time": "1234", "sequence": "7"}),
 ]
