@@ -954,7 +954,7 @@ constexpr void unpack(const SignalValues& v, FirmwareAuthSessionTagMsg& m) {
 // FirmwareFrameAuth: The in-frame authentication of actuation and sensor frames: whether the firmware signs its JointVoltageCmd frames, and LeaderMeasurement frames refused since boot (saturating at 1023; never used).
 struct FirmwareFrameAuthMsg {
     bool signing{};  // 1, the firmware holds the node key and an epoch: JointVoltageCmd and FreshnessSync are signed (otherwise their MAC is 0 and the joint nodes refuse them)
-    uint16_t leader_forged{};  // 1, LeaderMeasurement whose MAC is wrong for the freshness reconstructed around the firmware's counter (forged, or replayed more than 8 ticks late)
+    uint16_t leader_forged{};  // 1, LeaderMeasurement whose MAC is wrong for the freshness reconstructed around the firmware's counter (forged, or replayed more than 8 ticks late), or refused for want of a key
     uint16_t leader_replayed{};  // 1, LeaderMeasurement with a right MAC but a freshness not above the last accepted one
     uint16_t leader_accepted{};  // 1, LeaderMeasurement frames accepted since boot, mod 65536
 };

@@ -1,11 +1,11 @@
-// mht_bus_attacker: tries the CAN attacks of issue 18 (items 3, 5, 6, 7, 10) against a
+// mht_bus_attacker: tries the CAN attacks of issue 18 (items 3, 4, 5, 6, 7, 10) against a
 // firmware running on a CAN interface (mht_fw_host in the vcan VM: tests/host_sim/can/
 // hil_bus_attacks.sh), one line per attack and a table at the end.
 //
 //   mht_bus_attacker --can IFACE [--key FILE] [ATTACK ...]     (default: all, in order)
 // The attacker has no key; --key (default: the development key) is the genuine console's,
 // whose commands must still work under attack. Attacks: forge-session, inject-before-tag,
-// read-flood, guess-tags, estop-block (last: ESTOP latches). The firmware must be IDLE
+// read-flood, guess-tags, forge-voltage, forge-leader, estop-block (last: ESTOP latches). The firmware must be IDLE
 // (parameter writes) and is left in ESTOP.
 // Exit status: 0 every attack failed (the firmware held), 1 some attack got through,
 // 2 bad input (no such interface or attack, bad key file).

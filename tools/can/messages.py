@@ -14,7 +14,9 @@ Priorities (lower ID wins arbitration), by message class, in ID order:
   safety 0x000 < actuation 0x1xx (voltage commands, then joint feedback)
   < measurement 0x2xx < operator 0x3xx < report 0x4xx (status, telemetry).
 
-E2E protection (messages with e2e=True: every command and measurement frame):
+E2E protection (messages with e2e=True: every command and measurement frame but
+JointVoltageCmd and LeaderMeasurement, which carry a 24-bit MAC and a 4-bit freshness value in
+the frame instead: firmware/security/README.md):
   byte 0      CRC-8/SAE-J1850: poly 0x1D, init 0xFF, no reflection, xorout 0xFF
               (check value 0x4B over "123456789"), computed over the data ID (the 11-bit
               CAN ID as two bytes, low byte first) followed by data bytes 1 .. DLC-1. Folding
@@ -391,7 +393,7 @@ MESSAGES = [
              integer("leader_forged", 1, 10, "1", 0, 1023,
                      "LeaderMeasurement whose MAC is wrong for the freshness reconstructed "
                      "around the firmware's counter (forged, or replayed more than 8 ticks "
-                     "late)"),
+                     "late), or refused for want of a key"),
              integer("leader_replayed", 11, 10, "1", 0, 1023,
                      "LeaderMeasurement with a right MAC but a freshness not above the last "
                      "accepted one"),

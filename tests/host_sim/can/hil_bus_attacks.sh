@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The bus attacker against the firmware on vcan0, inside the vcan VM (tools/vcan-vm), issue 18's
-# "Done when": mht_bus_attacker (host_sim/can/bus_attacks.hpp) tries items 3, 5, 6, 7 and 10
+# "Done when": mht_bus_attacker (host_sim/can/bus_attacks.hpp) tries items 3, 4, 5, 6, 7 and 10
 # against mht_fw_host running in real time (IDLE, the development key), each attack judged
 # from the firmware's answers on the bus, with a genuine console whose commands must still work:
 #  - forge-session (5): forged FirmwareAuthSession frames for the next epoch and a counter far
@@ -10,6 +10,11 @@
 #  - read-flood (10): 10 000 ParamReads/s while the console writes: 5/5 writes apply;
 #  - guess-tags (7): random tags at bus rate for 3 s: at most 8 per lockout cycle verified,
 #    the alarm latched, nothing applied, the console taken again after the lockout;
+#  - forge-voltage (4): after each genuine JointVoltageCmd_FL the attacker's 12 V frame with the
+#    next freshness, then replays (at once, 1-2 s later): the joint nodes' check (as mht_plant
+#    runs it) takes none of them and still takes the genuine next frame;
+#  - forge-leader (4): a genuine vision node's LeaderMeasurement every 33 ms, each followed by a
+#    forged one and a replay: FirmwareFrameAuth counts only the genuine ones accepted;
 #  - estop-block (3): each genuine ESTOP followed by the attacker's counter + 2: none refused.
 # Passes when every attack is refused (mht_bus_attacker exit 0).
 #   MHT_BIN_DIR=build/host/bin tests/host_sim/can/hil_bus_attacks.sh
