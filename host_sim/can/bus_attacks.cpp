@@ -407,6 +407,8 @@ AttackOutcome forge_voltage(AttackContext& ctx) {
             return;
         }
         if (f.id < kVoltageFl || f.id >= kVoltageFl + kLegCount) return;
+        // Genuine frames count from the node's first FreshnessSync (before it, none can be taken).
+        const bool was_synced = legs[f.id - kVoltageFl].synced();
         const bool ok = legs[f.id - kVoltageFl].verify(f) == security::FrameVerdict::Accepted;
         bool replay = false;
         for (const CanFrame& a : accepted_frames) replay = replay || same_frame(a, f);
@@ -414,7 +416,7 @@ AttackOutcome forge_voltage(AttackContext& ctx) {
             forged_accepted += ok ? 1 : 0;
         } else if (replay) {
             replays_accepted += ok ? 1 : 0;
-        } else {
+        } else if (was_synced) {
             ++genuine_seen;
             genuine_accepted += ok ? 1 : 0;
             if (expect_next && f.id == kVoltageFl) {

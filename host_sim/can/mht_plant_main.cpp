@@ -47,6 +47,21 @@
 
 namespace {
 
+// The four legs' JointVoltageCmd verdicts together (plant_node.hpp).
+mht::security::FrameAuthCounts voltage_counts(const mht::hostcan::PlantNode& node) {
+    mht::security::FrameAuthCounts sum;
+    for (int leg = 0; leg < mht::kLegCount; ++leg) {
+        const mht::security::FrameAuthCounts& c = node.voltage_auth_counts(leg);
+        sum.accepted += c.accepted;
+        sum.no_key += c.no_key;
+        sum.not_synced += c.not_synced;
+        sum.forged += c.forged;
+        sum.replayed += c.replayed;
+    }
+    return sum;
+}
+
+
 using namespace mht;
 using namespace mht::sim;
 using namespace mht::hostcan;
@@ -194,10 +209,14 @@ int run(cli::FrontDoor& door, const Options& o) {
     if (writer) writer->finish(metrics);
     if (door.verbosity() == cli::Verbosity::Quiet) return 0;
     std::printf("%s over %s (%s) seed %llu: max range err %.3f m, max bearing err %.1f deg, final %.3f m, "
-                "%lld ticks in %.2f s = %.1fx real time, plant rx rejected %u\n",
+                "%lld ticks in %.2f s = %.1fx real time, plant rx rejected %u, voltage frames accepted %u "
+                "refused %u (forged %u replayed %u unsynced %u)\n",
                 scenario.name.c_str(), o.can.c_str(), o.clock.c_str(), static_cast<unsigned long long>(o.seed),
                 m.max_range_error_m, m.max_bearing_error_deg, m.final_range_error_m, static_cast<long long>(tick), wall,
-                wall > 0 ? m.sim_time_s / wall : 0.0, node.rx_errors().total());
+                wall > 0 ? m.sim_time_s / wall : 0.0, node.rx_errors().total(), voltage_counts(node).accepted,
+                voltage_counts(node).forged + voltage_counts(node).replayed + voltage_counts(node).not_synced +
+                    voltage_counts(node).no_key,
+                voltage_counts(node).forged, voltage_counts(node).replayed, voltage_counts(node).not_synced);
     return 0;
 }
 

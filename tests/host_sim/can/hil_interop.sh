@@ -58,8 +58,8 @@ guest="
 candump -L -r 1048576 vcan0 >/tmp/candump.log &
 dump=\$!
 # The firmware first, its sensor timeouts raised with mht_ctl from 125 ms to 250 ms and its
-# stuck-joint time from 0.1 s to 1 s: under TCG on a loaded machine the plant process can
-# stall for 0.2 s, and the test is about the frames, not the VM's scheduling
+# stuck-joint and following-error times from 0.1 s and 0.15 s to 1 s: under TCG on a loaded
+# machine the plant process can stall for 0.2 s, and the test is about the frames, not the VM's scheduling
 # (JointFeedbackStale, or a commanded joint the stalled plant did not move, would latch a
 # fault before the ESTOP comes).
 \$MHT_BIN_DIR/mht_fw_host --can vcan0 --clock realtime &
@@ -68,6 +68,7 @@ for i in \$(seq 20); do \$MHT_BIN_DIR/mht_ctl --can vcan0 status >/dev/null 2>&1
 \$MHT_BIN_DIR/mht_ctl --can vcan0 param set timeout.joints 0.25 || exit 3
 \$MHT_BIN_DIR/mht_ctl --can vcan0 param set timeout.imu 0.25 || exit 3
 \$MHT_BIN_DIR/mht_ctl --can vcan0 param set stuck.time 1.0 || exit 3
+\$MHT_BIN_DIR/mht_ctl --can vcan0 param set follow.time 1.0 || exit 3
 \$MHT_BIN_DIR/mht_plant --can vcan0 --clock realtime --scenario quarter_circle --duration 6 --out /out/rt &
 hil=\$!
 # Inject once candump records and both the firmware (status 400) and the plant (joint
@@ -182,8 +183,11 @@ for (t, i, d) in frames[estop_at + 1:]:
         if i == 0x103:
             ticks.append(current)
             current = []
-zero = [all(not any(d[2:8]) for d in tick) for tick in ticks]
-live_before = any(any(d[2:8]) for (t, i, d) in frames[:estop_at] if 0x100 <= i <= 0x103)
+# JointVoltageCmd: bits 0..23 MAC, 24..27 freshness, the three 12-bit voltages from bit 28
+# (tools/can/README.md): a voltage set is zero when bits 28..63 are.
+def volts_bits(d): return int.from_bytes(d, "little") >> 28
+zero = [all(volts_bits(d) == 0 for d in tick) for tick in ticks]
+live_before = any(volts_bits(d) != 0 for (t, i, d) in frames[:estop_at] if 0x100 <= i <= 0x103)
 check("voltages were live before the ESTOP (posture set-up)", live_before)
 last_status = [d for (t, i, d) in frames[:estop_at] if i == 0x400][-1]
 check("the firmware was driving (POSTURE/FOLLOW/LEADER_LOST), no fault, when the ESTOP came",
