@@ -47,20 +47,37 @@ FrameVerdict ActuationVerifier::on_sync(const can::CanFrame& f) {
     return sync_counts_.count(FrameVerdict::Accepted);
 }
 
-FrameVerdict ActuationVerifier::verify(const can::CanFrame& f) {
+bool ActuationVerifier::mac_ok(const can::CanFrame& f, uint32_t freshness) const {
+    return tags_equal24(frame_mac(node_key_, kActuationMacDomain, epoch_, f, freshness), frame_mac_field(f));
+}
+
+FrameVerdict ActuationVerifier::verify(const can::CanFrame& f, uint32_t now_us, bool timed) {
     if (!has_key_) return counts_.count(FrameVerdict::NoKey);
     if (!synced_) return counts_.count(FrameVerdict::NotSynced);
     if (f.dlc != 8) return counts_.count(FrameVerdict::Forged);
     const uint32_t wire = frame_freshness_field(f);
-    const uint32_t mac = frame_mac_field(f);
-    const uint32_t next = freshness_after(last_, wire, kFrameFreshnessBits);
-    if (tags_equal24(frame_mac(node_key_, kActuationMacDomain, epoch_, f, next), mac)) {
-        last_ = next;
+    constexpr uint32_t kWindow = 1u << kFrameFreshnessBits;
+    uint32_t fresh = freshness_after(last_, wire, kFrameFreshnessBits);
+    bool ok = mac_ok(f, fresh);
+    // Starved past the forward window: the value the elapsed time says, if it lies beyond it.
+    const uint32_t elapsed = now_us - accepted_us_;
+    if (!ok && timed && accepted_at_known_ && elapsed > (kWindow - 1u) * kTickUs) {
+        const uint32_t by_clock = freshness_near(last_ + (elapsed + kTickUs / 2u) / kTickUs, wire, kFrameFreshnessBits);
+        if (freshness_newer(by_clock, last_ + kWindow)) {
+            fresh = by_clock;
+            ok = mac_ok(f, fresh);
+        }
+    }
+    if (ok) {
+        last_ = fresh;
+        if (timed) {
+            accepted_at_known_ = true;
+            accepted_us_ = now_us;
+        }
         return counts_.count(FrameVerdict::Accepted);
     }
     // Not fresh: is it one of the last 16 accepted, sent again? (Only to name the rejection.)
-    const uint32_t recent = freshness_after(last_ - (1u << kFrameFreshnessBits), wire, kFrameFreshnessBits);
-    if (tags_equal24(frame_mac(node_key_, kActuationMacDomain, epoch_, f, recent), mac))
+    if (mac_ok(f, freshness_after(last_ - kWindow, wire, kFrameFreshnessBits)))
         return counts_.count(FrameVerdict::Replayed);
     return counts_.count(FrameVerdict::Forged);
 }

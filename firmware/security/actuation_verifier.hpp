@@ -13,6 +13,10 @@
 //   - within the epoch, the reference only moves forward: max(last, counter - 1) (the sync
 //     precedes its tick's commands, so the command carrying `counter` is still taken). It
 //     bridges gaps longer than 15 frames; a replayed sync changes nothing.
+// A gap longer than the 4 bits bridge (more than 15 frames lost: a stalled node or firmware)
+// is bridged at once when the node knows the time: verify(frame, now_us) then also tries the
+// value nearest last + the ticks elapsed since the last accepted frame (one more MAC check, so
+// 2^-23 per forged frame while starved); else the next FreshnessSync bridges it.
 // The vision node tracks the firmware's counter through the same class (leader_auth.hpp).
 #pragma once
 
@@ -40,7 +44,10 @@ public:
     // A FreshnessSync frame (DLC 8).
     FrameVerdict on_sync(const can::CanFrame& frame);
     // A JointVoltageCmd frame (DLC 8); Accepted moves the reference to its freshness.
-    FrameVerdict verify(const can::CanFrame& frame);
+    FrameVerdict verify(const can::CanFrame& frame) { return verify(frame, 0, false); }
+    // The same, received at the node's clock now_us (microseconds, wrapping).
+    FrameVerdict verify(const can::CanFrame& frame, uint32_t now_us) { return verify(frame, now_us, true); }
+    static constexpr uint32_t kTickUs = 10000;  // the firmware's counter rate (100 Hz)
 
     bool synced() const { return synced_; }
     uint32_t epoch() const { return epoch_; }
@@ -52,7 +59,12 @@ public:
     const SipHashKey& node_key_for_signing() const { return node_key_; }
 
 private:
+    FrameVerdict verify(const can::CanFrame& frame, uint32_t now_us, bool timed);
+    bool mac_ok(const can::CanFrame& frame, uint32_t freshness) const;
+
     SipHashKey node_key_{};
+    bool accepted_at_known_ = false;
+    uint32_t accepted_us_ = 0;
     bool has_key_ = false;
     bool synced_ = false;
     bool has_hint_ = false;

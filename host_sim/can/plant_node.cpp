@@ -146,7 +146,7 @@ void PlantNode::receive(const can::CanFrame& frame, uint32_t now_us) {
             can::JointVoltageCmdMsg m;
             r.read(m);
             voltage_legs_ = static_cast<uint8_t>(voltage_legs_ | (1u << r.instance));
-            if (legs_auth_[r.instance].verify(frame) != security::FrameVerdict::Accepted) break;
+            if (legs_auth_[r.instance].verify(frame, now_us) != security::FrameVerdict::Accepted) break;
             for (int k = 0; k < kJointsPerLeg; ++k)
                 outputs_.voltage[r.instance * kJointsPerLeg + k] = estop_ ? Q16{} : m.voltage[k];
             voltage_rx_us_[r.instance] = now_us;

@@ -147,16 +147,24 @@ TEST(PlantNodeFrameAuth, FollowsTheFirmwareAcrossALongGapAndAReboot) {
     {
         SignedFirmware fw(41);
         for (int t = 0; t < 30; ++t) old_boot.push_back(run_tick(node, fw, 1.5, now += kPeriodUs));
-        // 35 ticks lost (more than the 4-bit freshness bridges), then frames again: taken
-        // again by the next FreshnessSync (every 10 ticks).
+        // 35 ticks lost (more than the 4-bit freshness bridges), then frames again: taken at
+        // once (the node's clock says how far the counter went).
         for (int t = 0; t < 35; ++t) fw.tick(1.5, now += kPeriodUs);
+        run_tick(node, fw, 2.5, now += kPeriodUs);
+        EXPECT_NEAR(fl_hip(node), 2.5, 1e-3) << "the first frame after the gap";
+        // 47 ticks lost with the node's clock 150 ms off (a node that stalled): taken again by
+        // the next FreshnessSync (every 10 ticks), never before it verifies.
+        for (int t = 0; t < 47; ++t) fw.tick(1.5, now += kPeriodUs);
         int refused = 0;
-        for (int t = 0; t < 10; ++t) {
-            run_tick(node, fw, 2.5, now += kPeriodUs);
-            refused += fl_hip(node) == 2.5 ? 0 : 1;
+        for (int t = 0; t < 12; ++t) {
+            const std::vector<can::CanFrame> frames = fw.tick(-2.5, now += kPeriodUs);
+            node.begin_tick();
+            for (const can::CanFrame& f : frames) node.receive(f, now - 150000);
+            refused += fl_hip(node) == -2.5 ? 0 : 1;
         }
-        EXPECT_NEAR(fl_hip(node), 2.5, 1e-3);
-        EXPECT_LE(refused, 10 - 1) << "resynchronised within one sync period";
+        EXPECT_NEAR(fl_hip(node), -2.5, 1e-3);
+        EXPECT_GE(refused, 1) << "the clock is off: the sync, not the clock, bridged it";
+        EXPECT_LE(refused, 10) << "resynchronised within one sync period";
     }
     // The firmware reboots: a new epoch, its counter from 1 again.
     SignedFirmware rebooted(42);
