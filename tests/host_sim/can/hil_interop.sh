@@ -58,9 +58,10 @@ guest="
 candump -L -r 1048576 vcan0 >/tmp/candump.log &
 dump=\$!
 # The firmware first, its sensor timeouts raised with mht_ctl from 125 ms to 250 ms and its
-# stuck-joint and following-error times from 0.1 s and 0.15 s to 1 s: under TCG on a loaded
-# machine the plant process can stall for 0.2 s, and the test is about the frames, not the VM's scheduling
-# (JointFeedbackStale, or a commanded joint the stalled plant did not move, would latch a
+# stuck-joint and following-error times from 0.1 s and 0.15 s to 1 s and the following error
+# from 3 mrad to 0.5 rad: under TCG on a loaded machine the plant process can stall for 0.2 s
+# (and its socket then drops frames: a leg gets 0 V 50 ms after its last one), and the test
+# is about the frames, not the VM's scheduling (JointFeedbackStale, or a commanded joint the stalled plant did not move, would latch a
 # fault before the ESTOP comes).
 \$MHT_BIN_DIR/mht_fw_host --can vcan0 --clock realtime &
 fw=\$!
@@ -69,6 +70,7 @@ for i in \$(seq 20); do \$MHT_BIN_DIR/mht_ctl --can vcan0 status >/dev/null 2>&1
 \$MHT_BIN_DIR/mht_ctl --can vcan0 param set timeout.imu 0.25 || exit 3
 \$MHT_BIN_DIR/mht_ctl --can vcan0 param set stuck.time 1.0 || exit 3
 \$MHT_BIN_DIR/mht_ctl --can vcan0 param set follow.time 1.0 || exit 3
+\$MHT_BIN_DIR/mht_ctl --can vcan0 param set follow.error 0.5 || exit 3
 \$MHT_BIN_DIR/mht_plant --can vcan0 --clock realtime --scenario quarter_circle --duration 6 --out /out/rt &
 hil=\$!
 # Inject once candump records and both the firmware (status 400) and the plant (joint
