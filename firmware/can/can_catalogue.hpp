@@ -245,10 +245,10 @@ inline constexpr SignalSpec kSignals[kSignalCount] = {
 // kind, instance, class, sender, receiver mask, first signal, signal count
 inline constexpr MessageSpec kMessages[kMessageCount] = {
     {"Estop", 0x000, 2, true, false, false, 0, 0, 0, MessageClass::Safety, 7, 0x001F, 0, 0},
-    {"JointVoltageCmd_FL", 0x100, 8, false, false, false, 10, 1, 0, MessageClass::Actuation, 0, 0x0002, 0, 5},
-    {"JointVoltageCmd_FR", 0x101, 8, false, false, false, 10, 1, 1, MessageClass::Actuation, 0, 0x0004, 0, 5},
-    {"JointVoltageCmd_RL", 0x102, 8, false, false, false, 10, 1, 2, MessageClass::Actuation, 0, 0x0008, 0, 5},
-    {"JointVoltageCmd_RR", 0x103, 8, false, false, false, 10, 1, 3, MessageClass::Actuation, 0, 0x0010, 0, 5},
+    {"JointVoltageCmd_FL", 0x100, 8, false, false, false, 10, 1, 0, MessageClass::Actuation, 0, 0x0042, 0, 5},
+    {"JointVoltageCmd_FR", 0x101, 8, false, false, false, 10, 1, 1, MessageClass::Actuation, 0, 0x0044, 0, 5},
+    {"JointVoltageCmd_RL", 0x102, 8, false, false, false, 10, 1, 2, MessageClass::Actuation, 0, 0x0048, 0, 5},
+    {"JointVoltageCmd_RR", 0x103, 8, false, false, false, 10, 1, 3, MessageClass::Actuation, 0, 0x0050, 0, 5},
     {"FreshnessSync", 0x104, 8, false, false, false, 100, 2, 0, MessageClass::Actuation, 0, 0x005E, 5, 3},
     {"JointAngles_FL", 0x110, 8, true, false, false, 10, 3, 0, MessageClass::Actuation, 1, 0x0001, 8, 6},
     {"JointAngles_FR", 0x111, 8, true, false, false, 10, 3, 1, MessageClass::Actuation, 2, 0x0001, 8, 6},
@@ -395,7 +395,7 @@ constexpr void pack(const EstopMsg&, SignalValues&) {
 constexpr void unpack(const SignalValues&, EstopMsg&) {
 }
 
-// JointVoltageCmd: Voltage command to the three joints of one leg, every control period. Authenticated in the frame (firmware/security/README.md, SecOC-like): no E2E, a 24-bit MAC and the low 4 bits of the firmware's actuation freshness counter.
+// JointVoltageCmd: Voltage command to the three joints of one leg, every control period (the vision node reads JointVoltageCmd_FL's freshness: LeaderMeasurement's follows it). Authenticated in the frame (firmware/security/README.md, SecOC-like): no E2E, a 24-bit MAC and the low 4 bits of the firmware's actuation freshness counter.
 struct JointVoltageCmdMsg {
     uint32_t mac{};  // 1, bits 0..23 of SipHash-2-4(node key, 'A', epoch, ID, freshness u32, bytes 3..7)
     uint8_t freshness{};  // 1, low 4 bits of the actuation freshness counter (+1 per control tick, the same for the four legs of a tick)
@@ -530,7 +530,7 @@ constexpr void unpack(const SignalValues& v, ImuAccelMsg& m) {
     m.accel[2] = Q16::from_raw(v.value[3]);
 }
 
-// LeaderMeasurement: Leader range and bearing from the vision system, one frame per camera image (30 fps). Authenticated in the frame (firmware/security/README.md): no E2E, a 24-bit MAC and the low 4 bits of its freshness (the firmware's actuation counter as the vision node tracks it from FreshnessSync); every accepted frame is a new image.
+// LeaderMeasurement: Leader range and bearing from the vision system, one frame per camera image (30 fps). Authenticated in the frame (firmware/security/README.md): no E2E, a 24-bit MAC and the low 4 bits of its freshness (the firmware's actuation counter as the vision node tracks it from FreshnessSync and JointVoltageCmd_FL); every accepted frame is a new image.
 struct LeaderMeasurementMsg {
     uint32_t mac{};  // 1, bits 0..23 of SipHash-2-4(node key, 'L', epoch, ID, freshness u32, bytes 3..7)
     uint8_t freshness{};  // 1, low 4 bits of the freshness: the firmware's counter when the image was sent

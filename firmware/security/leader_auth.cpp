@@ -1,5 +1,6 @@
 #include "firmware/security/leader_auth.hpp"
 
+#include "firmware/can/can_catalogue.hpp"
 #include "firmware/security/frame_mac.hpp"
 #include "firmware/security/freshness.hpp"
 
@@ -24,20 +25,19 @@ FrameVerdict LeaderVerifier::verify(const can::CanFrame& f, uint32_t own_counter
     return counts_.count(FrameVerdict::Accepted);
 }
 
-FrameVerdict LeaderSigner::on_sync(const can::CanFrame& frame, uint32_t local_tick) {
-    const FrameVerdict v = sync_.on_sync(frame);
-    if (v == FrameVerdict::Accepted) {
-        if (sync_.epoch() != epoch_) sent_any_ = false;  // a new boot of the firmware: start over
-        epoch_ = sync_.epoch();
-        anchor_counter_ = sync_.sync_counter();
-        anchor_tick_ = local_tick;
+void LeaderSigner::on_frame(const can::CanFrame& frame) {
+    if (frame.id == can::can_id::JointVoltageCmd_FL) {
+        sync_.verify(frame);  // moves sync_.last() to the firmware's newest counter
+        return;
     }
-    return v;
+    if (frame.id != can::can_id::FreshnessSync || sync_.on_sync(frame) != FrameVerdict::Accepted) return;
+    if (sync_.epoch() != epoch_) sent_any_ = false;  // a new boot of the firmware: start over
+    epoch_ = sync_.epoch();
 }
 
-bool LeaderSigner::sign(can::CanFrame& frame, uint32_t local_tick) {
+bool LeaderSigner::sign(can::CanFrame& frame) {
     if (!ready()) return false;
-    uint32_t freshness = anchor_counter_ + (local_tick - anchor_tick_);
+    uint32_t freshness = sync_.last() + 1u;
     if (sent_any_ && !freshness_newer(freshness, last_)) freshness = last_ + 1u;
     sign_frame(sync_.node_key_for_signing(), kLeaderMacDomain, epoch_, freshness, frame);
     sent_any_ = true;

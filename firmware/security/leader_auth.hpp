@@ -1,8 +1,10 @@
 // LeaderMeasurement's in-frame authentication (frame_mac.hpp, domain 'L'), both ends.
 //
 // Freshness: the firmware's actuation counter (+1 per control tick) as the vision node tracks
-// it: the counter of the last FreshnessSync it verified (ActuationVerifier) plus the ticks it
-// counted since, and never less than its previous frame's + 1. The firmware rebuilds it from
+// it: one more than the newest counter it verified on the bus (FreshnessSync, and
+// JointVoltageCmd_FL frames, which it checks as a joint node does: ActuationVerifier), and
+// never less than its previous frame's + 1. So it runs neither ahead of a firmware that
+// stalled nor behind one that ran on (a clock of its own would). The firmware rebuilds it from
 // the frame's 4 bits as the value nearest its own counter ([own - 8, own + 7]:
 // freshness_near) and accepts it only strictly above the last accepted one. So the vision node
 // needs no counter memory of its own across its reboots, and a forged frame, a replay of an
@@ -41,17 +43,18 @@ class LeaderSigner {
 public:
     void set_robot_key(const SipHashKey& robot_key) { sync_.set_robot_key(robot_key); }
     void on_epoch_hint(uint32_t epoch) { sync_.on_epoch_hint(epoch); }
-    // A FreshnessSync seen at the node's own tick count `local_tick`.
-    FrameVerdict on_sync(const can::CanFrame& frame, uint32_t local_tick);
+    // A FreshnessSync, or a JointVoltageCmd_FL (the firmware's counter of its latest tick);
+    // other frames are ignored.
+    void on_frame(const can::CanFrame& frame);
     bool ready() const { return sync_.synced(); }
     // Writes the freshness and MAC into a packed LeaderMeasurement frame; false (frame
     // unsigned) until a FreshnessSync verified.
-    bool sign(can::CanFrame& frame, uint32_t local_tick);
+    bool sign(can::CanFrame& frame);
     uint32_t last_freshness() const { return last_; }
 
 private:
-    ActuationVerifier sync_;  // the sync rule is the joint nodes'
-    uint32_t anchor_counter_ = 0, anchor_tick_ = 0, epoch_ = 0;
+    ActuationVerifier sync_;  // the joint nodes' rules: FreshnessSync, JointVoltageCmd_FL
+    uint32_t epoch_ = 0;
     bool sent_any_ = false;
     uint32_t last_ = 0;
 };

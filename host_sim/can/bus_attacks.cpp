@@ -409,7 +409,10 @@ AttackOutcome forge_voltage(AttackContext& ctx) {
         if (f.id < kVoltageFl || f.id >= kVoltageFl + kLegCount) return;
         // Genuine frames count from the node's first FreshnessSync (before it, none can be taken).
         const bool was_synced = legs[f.id - kVoltageFl].synced();
-        const bool ok = legs[f.id - kVoltageFl].verify(f) == security::FrameVerdict::Accepted;
+        // With the node's clock, as mht_plant runs it (a stretch this socket lost is bridged).
+        const auto now_us = static_cast<uint32_t>(
+            std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - start).count());
+        const bool ok = legs[f.id - kVoltageFl].verify(f, now_us) == security::FrameVerdict::Accepted;
         bool replay = false;
         for (const CanFrame& a : accepted_frames) replay = replay || same_frame(a, f);
         if (forged_marker(f)) {
@@ -487,9 +490,6 @@ AttackOutcome forge_leader(AttackContext& ctx) {
     can::CanTransmitter tx;
     std::mt19937 rng(44);
     const auto start = Clock::now();
-    auto local_tick = [&] {
-        return static_cast<uint32_t>(std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start).count() / 10);
-    };
     int genuine = 0, forged = 0, replays = 0;
     std::vector<CanFrame> recorded;
     auto next_send = start;
@@ -497,7 +497,7 @@ AttackOutcome forge_leader(AttackContext& ctx) {
     while (Clock::now() - start < 5s) {
         if (ctx.console.receive(f, 2)) {
             if (f.id == can::can_id::FirmwareAuthSession && f.dlc == 8) vision.on_epoch_hint(le32(f.data));
-            if (f.id == can::can_id::FreshnessSync) vision.on_sync(f, local_tick());
+            vision.on_frame(f);  // FreshnessSync and JointVoltageCmd_FL: the firmware's counter
         }
         const double t = std::chrono::duration<double>(Clock::now() - start).count();
         if (!vision.ready() || Clock::now() < next_send || t > 4.0) continue;
@@ -508,7 +508,7 @@ AttackOutcome forge_leader(AttackContext& ctx) {
         m.quality = 12;
         CanFrame g;
         tx.encode(m, g);
-        if (!vision.sign(g, local_tick())) continue;
+        if (!vision.sign(g)) continue;
         ctx.console.send(g);
         ++genuine;
         CanFrame x = g;  // forged: a far leader, the next freshness, a random MAC

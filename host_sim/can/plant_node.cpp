@@ -71,7 +71,6 @@ int PlantNode::sensor_frames(const StepInputs<Q16>& in, int64_t tick, bool opera
         tx_.encode(m, ops[n_ops++]);
         sign();
     }
-    tick_ = static_cast<uint32_t>(tick);
     int n = 0;
     if (!operator_last_)
         for (int i = 0; i < n_ops; ++i) out[n++] = ops[i];
@@ -84,7 +83,7 @@ int PlantNode::sensor_frames(const StepInputs<Q16>& in, int64_t tick, bool opera
         const uint32_t age_steps = (in.leader.age_us + 4000u) / 8000u;
         m.age = static_cast<uint8_t>(std::min<uint32_t>(age_steps, 31u));
         // Unsigned until the vision node has a FreshnessSync: the firmware would refuse it.
-        if (tx_.encode(m, out[n]) && vision_.sign(out[n], tick_)) ++n;
+        if (tx_.encode(m, out[n]) && vision_.sign(out[n])) ++n;
         leader_sent_ = true;
         leader_sequence_ = in.leader.value.sequence;
     }
@@ -146,6 +145,7 @@ void PlantNode::receive(const can::CanFrame& frame, uint32_t now_us) {
             can::JointVoltageCmdMsg m;
             r.read(m);
             voltage_legs_ = static_cast<uint8_t>(voltage_legs_ | (1u << r.instance));
+            vision_.on_frame(frame);  // the vision node follows the firmware's counter
             if (legs_auth_[r.instance].verify(frame, now_us) != security::FrameVerdict::Accepted) break;
             for (int k = 0; k < kJointsPerLeg; ++k)
                 outputs_.voltage[r.instance * kJointsPerLeg + k] = estop_ ? Q16{} : m.voltage[k];
@@ -154,7 +154,7 @@ void PlantNode::receive(const can::CanFrame& frame, uint32_t now_us) {
         }
         case can::Kind::FreshnessSync:
             for (security::ActuationVerifier& v : legs_auth_) v.on_sync(frame);
-            vision_.on_sync(frame, tick_);
+            vision_.on_frame(frame);
             break;
         case can::Kind::FirmwareStatus: {
             can::FirmwareStatusMsg m;

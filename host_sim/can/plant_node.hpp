@@ -116,7 +116,6 @@ private:
     void set_node_keys(const security::SipHashKey& robot_key);
     security::ActuationVerifier legs_auth_[kLegCount];
     security::LeaderSigner vision_;
-    uint32_t tick_ = 0;  // the last sensor_frames() tick: the vision node's clock
     can::CanTransmitter tx_;
     can::CanReceiver rx_;
     StepOutputs<Q16> outputs_{};

@@ -143,8 +143,9 @@ MESSAGES = [
             []),
 
     # ---- actuation: commands to the joint drivers, then their feedback -------------------
-    message("JointVoltageCmd", 0x100, 8, "actuation", "FW", ["LEG_{i}"], 10, False,
-            "Voltage command to the three joints of one leg, every control period. "
+    message("JointVoltageCmd", 0x100, 8, "actuation", "FW", ["LEG_{i}", "VISION"], 10, False,
+            "Voltage command to the three joints of one leg, every control period (the vision "
+            "node reads JointVoltageCmd_FL's freshness: LeaderMeasurement's follows it). "
             "Authenticated in the frame (firmware/security/README.md, SecOC-like): no E2E, a "
             "24-bit MAC and the low 4 bits of the firmware's actuation freshness counter.",
             [integer("mac", 0, 24, "1", 0, 16777215,
@@ -198,7 +199,8 @@ MESSAGES = [
             "Leader range and bearing from the vision system, one frame per camera image "
             "(30 fps). Authenticated in the frame (firmware/security/README.md): no E2E, a "
             "24-bit MAC and the low 4 bits of its freshness (the firmware's actuation counter "
-            "as the vision node tracks it from FreshnessSync); every accepted frame is a new "
+            "as the vision node tracks it from FreshnessSync and JointVoltageCmd_FL); every "
+            "accepted frame is a new "
             "image.",
             [integer("mac", 0, 24, "1", 0, 16777215,
                      "bits 0..23 of SipHash-2-4(node key, 'L', epoch, ID, freshness u32, "

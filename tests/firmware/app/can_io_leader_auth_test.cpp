@@ -112,9 +112,10 @@ TEST(CanIoLeaderAuth, WithoutAKeyEveryLeaderMeasurementIsRefused) {
     EXPECT_FALSE(report(io).signing);
 }
 
-// The vision node's freshness (LeaderSigner: the last FreshnessSync's counter plus its own
-// ticks) against the firmware's own counter, tick by tick over 60 s with a camera image every
-// 3 or 4 ticks: every frame accepted, every one a new image.
+// The vision node's freshness (LeaderSigner: one more than the newest counter it verified in
+// FreshnessSync and JointVoltageCmd_FL) against the firmware's own counter, tick by tick over
+// 60 s with a camera image every 3 or 4 ticks, and the firmware's frames of one tick in 7
+// lost to the vision node: every frame accepted, every one a new image.
 TEST(CanIoLeaderAuth, TheVisionNodesFramesAreAllTakenOverAMinute) {
     CanIo io;
     io.set_auth_key(kKey, kEpoch);
@@ -129,7 +130,7 @@ TEST(CanIoLeaderAuth, TheVisionNodesFramesAreAllTakenOverAMinute) {
         if (tick % 10 == 3 || tick % 10 == 6 || tick % 10 == 0) {  // 30 images a second
             CanFrame f;
             ASSERT_TRUE(tx.encode(at(1.0 + 1e-4 * tick), f));
-            if (vision.sign(f, tick)) {
+            if (vision.sign(f)) {
                 io.receive(f, now);
                 ++sent;
                 const StepInputs<Q16> in = inputs(io, now);
@@ -140,8 +141,8 @@ TEST(CanIoLeaderAuth, TheVisionNodesFramesAreAllTakenOverAMinute) {
         }
         CanFrame frames[CanIo::kMaxTxFrames];
         const int n = io.make_frames(StepOutputs<Q16>{}, 0, frames, CanIo::kMaxTxFrames, now);
-        for (int i = 0; i < n; ++i)
-            if (frames[i].id == can_id::FreshnessSync) vision.on_sync(frames[i], tick);
+        if (tick % 7 == 4) continue;  // lost on the way to the vision node
+        for (int i = 0; i < n; ++i) vision.on_frame(frames[i]);
     }
     EXPECT_GE(sent, 1790);
     EXPECT_EQ(io.leader_auth_counts().accepted, static_cast<uint32_t>(sent));
