@@ -46,6 +46,13 @@ std::vector<can::CanFrame> run_tick(PlantNode& node, SignedFirmware& fw, double 
     return frames;
 }
 
+// 20 ticks of `volts` from the firmware: the node is synchronised; the last tick's frames.
+std::vector<can::CanFrame> settle(PlantNode& node, SignedFirmware& fw, double volts, uint32_t& now) {
+    std::vector<can::CanFrame> last;
+    for (int t = 0; t < 20; ++t) last = run_tick(node, fw, volts, now += kPeriodUs);
+    return last;
+}
+
 // An attacker's JointVoltageCmd_FL for the freshness after `seen`: 12 V, the MAC random or
 // signed with a key that is not the node key.
 can::CanFrame forged_next(const can::CanFrame& seen, uint32_t mac) {
@@ -75,8 +82,7 @@ TEST(PlantNodeFrameAuth, AForgedFrameWithTheNextCounterIsRefusedAndTheGenuineOne
     PlantNode node(5);
     SignedFirmware fw;
     uint32_t now = 0;
-    std::vector<can::CanFrame> last;
-    for (int t = 0; t < 20; ++t) last = run_tick(node, fw, 1.0, now += kPeriodUs);
+    std::vector<can::CanFrame> last = settle(node, fw, 1.0, now);
     std::mt19937 rng(18);
     const security::SipHashKey operator_key = mht::hostcan::kDevelopmentKey;
     double held = 1.0;
@@ -124,8 +130,7 @@ TEST(PlantNodeFrameAuth, OnlyBadFramesHoldTheLastGoodCommandThenZeroAfterTheTime
     PlantNode node(5);
     SignedFirmware fw;
     uint32_t now = 0;
-    std::vector<can::CanFrame> last;
-    for (int t = 0; t < 20; ++t) last = run_tick(node, fw, 4.0, now += kPeriodUs);
+    std::vector<can::CanFrame> last = settle(node, fw, 4.0, now);
     const uint32_t good_us = now;
     std::mt19937 rng(4);
     // The firmware's frames are all lost; the attacker's forged ones keep coming every 1 ms.
