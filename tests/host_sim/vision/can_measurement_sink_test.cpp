@@ -72,8 +72,10 @@ TEST(CanMeasurementSink, CandumpLogHoldsTheFrameBytes) {
     // (1.500000) vcan0 210#<16 hex digits>
     ASSERT_EQ(line.rfind("(1.500000) vcan0 210#", 0), 0u) << line;
     EXPECT_EQ(line.size(), std::string("(1.500000) vcan0 210#").size() + 16);
-    // Range 2.0 m in 1 mm steps is 2000 = 0x07D0 at bit 16, little-endian: bytes 2, 3.
-    EXPECT_EQ(line.substr(21 + 4, 4), "D007");
+    // Range 2.0 m in 4 mm steps is 500 = 0x1F4 at bit 28: bytes 3, 4 = 0x40, 0x1F (byte 3's low
+    // nibble, the freshness, 0: unsigned); MAC bytes 0..2 zero.
+    EXPECT_EQ(line.substr(21 + 6, 4), "401F");
+    EXPECT_EQ(line.substr(21, 6), "000000");
 }
 
 TEST(CanMeasurementSink, SocketCanWithoutTheInterfaceIsAnInputError) {
