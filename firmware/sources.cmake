@@ -12,6 +12,7 @@ set(MHT_CONTROL_SOURCES
     ${MHT_FW}/control/leader_estimator.cpp
     ${MHT_FW}/control/leader_follower.cpp
     ${MHT_FW}/control/posture_law.cpp
+    ${MHT_FW}/control/posture_dls.cpp
     ${MHT_FW}/control/proximity_guard.cpp
     ${MHT_FW}/control/wheel_compensation.cpp
     ${MHT_FW}/estimation/attitude_filter.cpp

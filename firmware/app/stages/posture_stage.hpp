@@ -1,10 +1,10 @@
 // Tick stage 6, posture: the operator's setpoint clamped to the setpoint limits, and the
-// velocity-based IK posture law (posture_law.hpp) towards it. No state of its own.
+// Hylos posture law (posture_law_contact.hpp) towards it. No state of its own.
 #pragma once
 
 #include "firmware/params/params.hpp"
 #include "firmware/app/stages/state_estimator.hpp"
-#include "firmware/control/posture_law.hpp"
+#include "firmware/control/posture_law_contact.hpp"
 #include "firmware/core/step_io.hpp"
 
 namespace mht {
@@ -19,7 +19,10 @@ PostureSetpoint<T> clamp_posture_setpoint(const PostureSetpoint<T>& s, const Pos
 template <class T>
 PostureCommand<T> posture_stage(const Params<T>& p, const PostureSetpoint<T>& setpoint, const StateEstimate<T>& est,
                                 T period) {
-    return posture_law(p.geometry, p.posture, setpoint, est.posture, est.legs, period);
+    // The contact geometry is one divide and ten products: cheaper to form here than to keep
+    // in step with every parameter write.
+    return posture_law_contact(p.geometry, contact_geometry(p.geometry), p.posture, setpoint, est.posture, est.legs,
+                               ContactTerrain<T>{}, period);
 }
 
 }  // namespace mht
