@@ -14,7 +14,8 @@
 // 5. For the wheel compensation (wheel_compensation.hpp): wheel_xdot[i] = r_w (s_i - w_y), with
 //    s_i r_w the wheel centre's speed along the ground tangent from the twist and the final leg
 //    rates: the rolling speed that keeps the contact from sliding, less the part the chassis'
-//    own pitch rate already turns the wheel by (its spin is measured against the shank).
+//    own pitch rate already turns the wheel by (its spin is measured against the shank). The
+//    twist's rotation rates count past a dead band of kRollingDeadBand only.
 #pragma once
 
 #include "firmware/control/contact_jacobian.hpp"
@@ -25,6 +26,9 @@ namespace mht {
 
 // rad/s: a chassis rotating faster than this asks more of the legs than their rate limits give.
 inline constexpr double kMaxContactTwistRate = 4.0;
+
+// rad/s: chassis rotation rates below this are not rolled for (the wheel compensation, 5.).
+inline constexpr double kRollingDeadBand = 0.05;
 
 // What the law needs beyond the posture estimate; zeros: level ground, chassis still.
 template <class T>
@@ -82,6 +86,11 @@ PostureCommand<T> posture_law_contact(const ChassisGeometry<T>& g, const Contact
         cmd.limit_flags |= kLimitJointRate;
     }
 
+    // The rotation rates the wheels roll for, less a dead band: a parked robot's posture law
+    // answers the IMU's noise with a few hundredths of a rad/s, which would otherwise turn the
+    // wheels back and forth (0.09 rad/s RMS) for contacts that move well under 1 cm/s.
+    const T roll_rolling = dead_zone(twist.roll, num<T>(kRollingDeadBand));
+    const T pitch_rolling = dead_zone(twist.pitch, num<T>(kRollingDeadBand));
     const T inv_dt = num<T>(1.0) / dt;
     const T metres = g.leg.thigh * num<T>(1.0 / kContactScale);  // per solve unit
     bool range_limited = false;
@@ -91,9 +100,9 @@ PostureCommand<T> posture_law_contact(const ChassisGeometry<T>& g, const Contact
                                               range_limited);
         r.knee = posture_detail::range_limited(legs[i].q.knee, r.knee, p.limits.knee_min, p.limits.knee_max, inv_dt,
                                                range_limited);
-        const T along = contact_tangent_speed(in.rows[i], angle[i], centre[i], zero<T>(), twist.v_z, twist.roll,
-                                              twist.pitch, r);
-        cmd.wheel_xdot[i] = along * metres - g.wheel_radius * twist.pitch;
+        const T along = contact_tangent_speed(in.rows[i], angle[i], centre[i], zero<T>(), twist.v_z, roll_rolling,
+                                              pitch_rolling, r);
+        cmd.wheel_xdot[i] = along * metres - g.wheel_radius * pitch_rolling;
     }
     if (range_limited) cmd.limit_flags |= kLimitJointRange;
     return cmd;

@@ -1,5 +1,8 @@
 #include "host_sim/mujoco/mujoco_plant.hpp"
 
+#include "host_sim/cli/errors.hpp"
+#include "host_sim/plant/height_map.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -20,6 +23,9 @@ const char* const kWheelNames[kLegCount] = {"FL_wheel", "FR_wheel", "RL_wheel", 
 MujocoPlant::MujocoPlant(const MujocoCalibration& calibration, const RobotGeometry& geometry,
                          mht::sim::TerrainProfile terrain, const PostureSpec& initial_posture)
     : calibration_(calibration), geometry_(geometry), terrain_(terrain) {
+    // Not yet an hfield: refused rather than run on the flat ground an empty profile would build.
+    if (terrain_.map())
+        throw mht::cli::BadInput("--plant mujoco: height-map terrain is not supported yet (use --plant kinematic)");
     install_mujoco_error_handlers();
     MjcfSpec spec;
     spec.geometry = geometry_;
