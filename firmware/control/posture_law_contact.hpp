@@ -70,11 +70,8 @@ PostureCommand<T> posture_law_contact(const ChassisGeometry<T>& g, const Contact
     const ContactSolveResult<T> solved = solve_contacts(in);
     if (solved.damped) cmd.limit_flags |= kLimitSingularity;
 
-    T worst_ratio = zero<T>();
-    for (int i = 0; i < kLegCount; ++i) {
-        cmd.rates[i] = solved.rates[i];
-        worst_ratio = max_of(worst_ratio, posture_detail::rate_ratio(cmd.rates[i], p));
-    }
+    for (int i = 0; i < kLegCount; ++i) cmd.rates[i] = solved.rates[i];
+    const T worst_ratio = posture_detail::rate_ratio(cmd.rates, p);
     ContactTwist<T> twist = solved.twist;  // scales with the leg rates
     if (worst_ratio > num<T>(1.0)) {
         const T scale = num<T>(1.0) / worst_ratio;
