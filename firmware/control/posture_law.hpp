@@ -45,6 +45,9 @@ struct PostureLawParams {
     T knee_rate_max = num<T>(0.6);  // joint PID keeps headroom to track
     LegDampingParams<T> damping{};
     LegJointLimits<T> limits{};
+    // Which law the posture stage runs (posture_stage.hpp): below 0.5 this one, the paper's
+    // per-leg small-angle law; otherwise the stacked contact law (posture_law_contact.hpp).
+    T law = num<T>(1.0);
 };
 
 template <class T>

@@ -129,10 +129,11 @@ inline constexpr int16_t follow_open_voltage_wheel = 110;
 inline constexpr int16_t follow_travel = 111;
 inline constexpr int16_t follow_error = 112;
 inline constexpr int16_t follow_time = 113;
+inline constexpr int16_t posture_law = 114;
 }  // namespace param_id
 
 // The first id no parameter has had yet: the next parameter's.
-inline constexpr int kParamNextId = 114;
+inline constexpr int kParamNextId = 115;
 
 // NOLINTBEGIN(readability-function-size): one row per parameter.
 template <class T>
@@ -365,6 +366,8 @@ inline constexpr ParamField<T> kParamFields[] = {
      num<T>(0.003), num<T>(0.0001), num<T>(1.0), "rad"},
     {param_id::follow_time, "follow.time", [](Params<T>& p) -> T& { return p.follow.time; },
      num<T>(0.15), num<T>(0.02), num<T>(10.0), "s"},
+    {param_id::posture_law, "posture.law", [](Params<T>& p) -> T& { return p.posture.law; },
+     num<T>(1.0), num<T>(0.0), num<T>(1.0), "1"},
 };
 // NOLINTEND(readability-function-size)
 
@@ -423,6 +426,7 @@ inline constexpr ParamDoc kParamDocs[] = {
     {param_id::posture_knee_rate_max, 2, "knee rate limit"},
     {param_id::posture_singular_threshold, 2, "|sin q_knee| below which damped least squares starts"},
     {param_id::posture_damping_max, 2, "damping at a fully stretched leg, in units of L1"},
+    {param_id::posture_law, 2, "0: the paper's per-leg small-angle law; 1: the stacked contact law after Hylos (>= 0.5 selects it)"},
     {param_id::limits_hip_min, 3, "lowest hip angle"},
     {param_id::limits_hip_max, 3, "highest hip angle"},
     {param_id::limits_knee_min, 3, "lowest knee angle"},

@@ -7,6 +7,8 @@
 //   lms (the LMS simulation, Fig. 8): quarter circle 0.46 m +-15%, 37 deg +-20%, back at the
 //     setpoint 19 s +-30% after the leader stops
 //   and the shape: the range error is at its largest when the leader stops (0.42 / 0.46 m)
+// Every run selects the paper's posture law (host_sim/params/paper_posture_law.json,
+// posture.law 0): the paper's robot and its simulation ran that law, so the figures are its.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,6 +28,7 @@ std::vector<json> runs(const std::string& scenario, const std::string& calibrati
     std::vector<json> out;
     for (int seed = 1; seed <= 5; ++seed) {
         const SimRun r = run_sim("--scenario " + scenario + " --controller paper --calibration " + calibration +
+                                     " --params " + MHT_SOURCE_DIR + "/host_sim/params/paper_posture_law.json" +
                                      " --seed " + std::to_string(seed),
                                  "twin_" + scenario + "_" + calibration + tag + "_" + std::to_string(seed));
         EXPECT_EQ(r.exit_code, 0) << r.output;
