@@ -31,9 +31,16 @@ inline constexpr double kFoldedDistance = 0.1;
 
 template <class T>
 struct ContactAngle {
+    T alpha = zero<T>();  // rad
     T sin_a = zero<T>();
     T cos_a = num<T>(1.0);
 };
+
+template <class T>
+ContactAngle<T> contact_angle(T alpha) {
+    const SinCos<T> sc = sincos(alpha);
+    return ContactAngle<T>{alpha, sc.sin, sc.cos};
+}
 
 // The leg's rows in its polar frame (posture_leg_inverse.hpp: radial along hip->wheel,
 // tangential across), where the Jacobian A_p = [[0, k], [dist, t]] keeps full precision at the
@@ -84,9 +91,19 @@ ContactCentre<T> contact_centre(const ContactGeometry<T>& g, int leg, const LegT
 }
 
 // The leg's rows. dist, k, t as posture_leg_inverse.hpp (half-angle forms), at kContactScale.
+//
+// The contact's (n, t) in the polar frame are one rotation: with phi = q_hip + beta - alpha
+// (beta the hip->wheel line's angle from the thigh, atan2(pb, pa)),
+//   n = (n_r, n_t) = (-cos phi, sin phi),  t = (t_r, t_t) = (sin phi, cos phi),
+// formed from one sincos of phi summed as a binary angle (exact_angle, atan2_angle): each of
+// the four is then the exactly rounded value of one angle, and n and t stay orthonormal. Near a
+// stretched, damped leg the solve (posture_dls.hpp) multiplies them by M_p's large entry (up
+// to ~20 against ~0.04 in the weak direction): a product of rounded rotations (two levels of
+// Q16 products, as this was first written) left n_r 1.3 LSB out, which moved a leg rate by
+// 2.1x the reference test's bound (posture_dls_reference_test.cpp).
 template <class T>
-ContactRows<T> contact_rows(const ContactGeometry<T>& g, const LegTrig<T>& trig, const ContactCentre<T>& c,
-                            const ContactAngle<T>& a) {
+ContactRows<T> contact_rows(const ContactGeometry<T>& g, const LegAngles<T>& q, const LegTrig<T>& trig,
+                            const ContactCentre<T>& c, const ContactAngle<T>& a) {
     ContactRows<T> r;
     const T scale = num<T>(kContactScale);
     const T rho = g.shank * num<T>(1.0 / kContactScale);
@@ -104,16 +121,13 @@ ContactRows<T> contact_rows(const ContactGeometry<T>& g, const LegTrig<T>& trig,
     if (!(r.dist > num<T>(kFoldedDistance))) return r;
     r.valid = true;
     const T inv_dist = num<T>(1.0) / r.dist;
-    const T cos_beta = pa * inv_dist, sin_beta = pb * inv_dist;
-    const T ux = trig.sin_hip * cos_beta + trig.cos_hip * sin_beta;  // radial unit (x, z)
-    const T uz = trig.sin_hip * sin_beta - trig.cos_hip * cos_beta;  // tangential: (-uz, ux)
     r.k = -(rho * trig.sin_knee) * num<T>(kContactScale * kContactScale) * inv_dist;
     r.t = rho * (num<T>(kContactScale * kContactScale) * (rho - num<T>(1.0)) + h2 * num<T>(0.5)) * inv_dist;
-    const T nx = -a.sin_a, nz = a.cos_a;
-    r.n_r = nx * ux + nz * uz;
-    r.n_t = nz * ux - nx * uz;
-    r.t_r = a.cos_a * ux + a.sin_a * uz;
-    r.t_t = a.sin_a * ux - a.cos_a * uz;
+    const SinCos<T> phi = sincos(exact_angle(q.hip) + atan2_angle(pb, pa) - exact_angle(a.alpha));
+    r.n_r = -phi.cos;
+    r.n_t = phi.sin;
+    r.t_r = phi.sin;
+    r.t_t = phi.cos;
     return r;
 }
 
@@ -128,7 +142,8 @@ T contact_tangent_speed(const ContactRows<T>& r, const ContactAngle<T>& a, const
 
 extern template ContactGeometry<Q16> contact_geometry(const ChassisGeometry<Q16>&);
 extern template ContactCentre<Q16> contact_centre(const ContactGeometry<Q16>&, int, const LegTrig<Q16>&);
-extern template ContactRows<Q16> contact_rows(const ContactGeometry<Q16>&, const LegTrig<Q16>&,
+extern template ContactAngle<Q16> contact_angle(Q16);
+extern template ContactRows<Q16> contact_rows(const ContactGeometry<Q16>&, const LegAngles<Q16>&, const LegTrig<Q16>&,
                                               const ContactCentre<Q16>&, const ContactAngle<Q16>&);
 extern template Q16 contact_tangent_speed(const ContactRows<Q16>&, const ContactAngle<Q16>&, const ContactCentre<Q16>&,
                                           Q16, Q16, Q16, Q16, const LegRates<Q16>&);

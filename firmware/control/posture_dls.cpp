@@ -6,8 +6,9 @@ namespace mht {
 
 template ContactGeometry<Q16> contact_geometry(const ChassisGeometry<Q16>&);
 template ContactCentre<Q16> contact_centre(const ContactGeometry<Q16>&, int, const LegTrig<Q16>&);
-template ContactRows<Q16> contact_rows(const ContactGeometry<Q16>&, const LegTrig<Q16>&, const ContactCentre<Q16>&,
-                                       const ContactAngle<Q16>&);
+template ContactAngle<Q16> contact_angle(Q16);
+template ContactRows<Q16> contact_rows(const ContactGeometry<Q16>&, const LegAngles<Q16>&, const LegTrig<Q16>&,
+                                       const ContactCentre<Q16>&, const ContactAngle<Q16>&);
 template Q16 contact_tangent_speed(const ContactRows<Q16>&, const ContactAngle<Q16>&, const ContactCentre<Q16>&, Q16,
                                    Q16, Q16, Q16, const LegRates<Q16>&);
 template Q16 contact_damping2(const LegDampingParams<Q16>&, Q16);

@@ -59,9 +59,9 @@ PostureCommand<T> posture_law_contact(const ChassisGeometry<T>& g, const Contact
     ContactCentre<T> centre[kLegCount];
     for (int i = 0; i < kLegCount; ++i) {
         const T alpha = est.pitch + terrain.slope[i];
-        angle[i] = ContactAngle<T>{sin(alpha), cos(alpha)};
+        angle[i] = contact_angle(alpha);
         centre[i] = contact_centre(cg, i, legs[i].trig);
-        in.rows[i] = contact_rows(cg, legs[i].trig, centre[i], angle[i]);
+        in.rows[i] = contact_rows(cg, legs[i].q, legs[i].trig, centre[i], angle[i]);
         in.lambda2[i] = contact_damping2(p.damping, legs[i].trig.sin_knee);
         in.b[i] = terrain.slope[i] == zero<T>() ? zero<T>() : clamp_abs(speed * sin(terrain.slope[i]), vmax);
         const T x_desired = is_front(leg_of(i)) ? half_separation : -half_separation;

@@ -143,12 +143,12 @@ inline int32_t ratio_q30(uint32_t num, uint32_t den) {
     return static_cast<int32_t>((uint64_t{num} * y) >> 32);
 }
 
-// The angle of the vector (x, y) given |y|, |x| on any common scale and the signs.
+// The angle of the vector (x, y) given |y|, |x| on any common scale and the x sign, as an
+// unsigned Q30 magnitude in [0, pi] (the sign of y goes on last, so results are exactly odd).
 // Octant fold: t = min/max in [0, 1], atan(t), then unfold with pi/2 - a and pi - a.
-// The unsigned Q30 angle reaches pi (3.37e9 < 2^32); the sign goes on last, so the
-// result is exactly odd in y.
-Q16 angle_of(uint32_t ay, uint32_t ax, bool y_negative, bool x_negative) {
-    if (ay == 0u && ax == 0u) return Q16::zero();
+// The unsigned Q30 angle reaches pi (3.37e9 < 2^32).
+uint32_t angle_magnitude_q30(uint32_t ay, uint32_t ax, bool x_negative) {
+    if (ay == 0u && ax == 0u) return 0u;
     const bool steep = ay > ax;
     uint32_t num = steep ? ax : ay;
     uint32_t den = steep ? ay : ax;
@@ -158,6 +158,11 @@ Q16 angle_of(uint32_t ay, uint32_t ax, bool y_negative, bool x_negative) {
     uint32_t a = atan_unit_q30(ratio_q30(num, den));
     if (steep) a = kHalfPiQ30 - a;
     if (x_negative) a = kPiQ30 - a;
+    return a;
+}
+
+Q16 angle_of(uint32_t ay, uint32_t ax, bool y_negative, bool x_negative) {
+    const uint32_t a = angle_magnitude_q30(ay, ax, x_negative);
     return signed_q16((a + (1u << 13)) >> 14, y_negative);
 }
 
@@ -228,6 +233,14 @@ SinCos<Q16> sincos(Q16 radians) { return sincos(BinAngle::from_radians(radians))
 
 Q16 atan2(Q16 y, Q16 x) {
     return angle_of(magnitude(y.raw()), magnitude(x.raw()), y.raw() < 0, x.raw() < 0);
+}
+
+BinAngle atan2_angle(Q16 y, Q16 x) {
+    const uint32_t a = angle_magnitude_q30(magnitude(y.raw()), magnitude(x.raw()), x.raw() < 0);
+    // Q30 radians -> counts: times 2^32 / (2 pi) / 2^30 = 2 / pi, the constant in Q32.
+    constexpr uint64_t kCountsPerQ30RadQ32 = 2734261102u;  // round(2 / pi * 2^32)
+    const auto counts = static_cast<uint32_t>((uint64_t{a} * kCountsPerQ30RadQ32 + (uint64_t{1} << 31)) >> 32);
+    return BinAngle::from_counts(y.raw() < 0 ? 0u - counts : counts);
 }
 
 // round(sqrt(raw * 2^16)): the Q16 square root, exactly rounded.

@@ -25,4 +25,10 @@ inline double sqrt(double x) { return x > 0.0 ? std::sqrt(x) : 0.0; }
 inline double acos(double x) { return std::acos(x < -1.0 ? -1.0 : (x > 1.0 ? 1.0 : x)); }
 inline double reciprocal(double x) { return 1.0 / x; }
 
+// fixed_math.hpp's binary-angle pair: for float and double the angle is the number itself.
+inline float atan2_angle(float y, float x) { return std::atan2(y, x); }
+inline double atan2_angle(double y, double x) { return std::atan2(y, x); }
+inline float exact_angle(float radians) { return radians; }
+inline double exact_angle(double radians) { return radians; }
+
 }  // namespace mht

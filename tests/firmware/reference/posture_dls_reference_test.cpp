@@ -5,6 +5,17 @@
 // and twists every leg rate and twist component agrees within 1e-3 relative + 1e-4 absolute
 // (issue 15 item 6), relative to the size of the result (the largest of the eight rates, the
 // largest twist component).
+//
+// The random domain lies inside the joint limits (hip +-1.2 rad within +-100 deg, knee
+// [-2.9, -0.01] within [-170 deg, 0]). What limits the agreement is a stretched, damped leg:
+// its M_p is ~500 times stiffer across the leg than along it, so the contact's direction in the
+// leg's polar frame is multiplied by the large entry. contact_rows() first formed that direction
+// as two levels of Q16 products of rounded sines (n_r 1.3 LSB out in case 56017 here, a leg rate
+// 2.1x outside the bound); it now takes it from one sincos of the summed binary angle, exactly
+// rounded, and every case here is inside the bound (worst 0.46). The remaining error is the
+// Schur solve's products of small numbers (k^2 of a damped leg, 1 LSB of 0.0025): over 10^6
+// cases of another seed (16) one component of one case comes out at 1.21x the bound (two damped
+// legs, a third just above the damping threshold amplifying the twist's 2.6 LSB error).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -97,9 +108,9 @@ TEST(PostureDlsReference, Q16AgreesWithTheStackedEigenSolve) {
             const mht::LegAngles<Q16> q{Q16::from_double(hip(rng)), Q16::from_double(knee(rng))};
             const mht::LegState<Q16> s = mht::leg_state(g.leg, q);
             const Q16 a = Q16::from_double(alpha(rng));
-            const mht::ContactAngle<Q16> angle{sin(a), cos(a)};
+            const mht::ContactAngle<Q16> angle = mht::contact_angle(a);
             const Q16 hx = mht::hip_x_of(g, i), hy = mht::hip_y_of(g, i);
-            in.rows[i] = mht::contact_rows(cg, s.trig, mht::contact_centre(cg, i, s.trig), angle);
+            in.rows[i] = mht::contact_rows(cg, q, s.trig, mht::contact_centre(cg, i, s.trig), angle);
             in.lambda2[i] = mht::contact_damping2(damping, s.trig.sin_knee);
             // b = -n_x V_x (V_x in solve units), u a position task.
             const Q16 v = Q16::from_double(vx(rng)) * unit;
