@@ -66,7 +66,11 @@ constexpr Jam kJams[] = {
     {"HipSlowRampIssueCase", "ramp", "RL_hip", 6, 3.0, "--seed 5", 0.03, 0.06},
     {"HipSlowFollowing", "linear", "FL_hip", 0, -3.0, "", 0.014, 0.024},
     {"HipFastSetUp", "ramp", "RL_hip", 6, -6.8, "", 0.59, 0.60},
-    {"KneeSlowFollowing", "ramp", "RL_knee", 7, 9.0, "", 0.014, 0.033},
+    // The paper's posture law: the knee's slow command this case was chosen on (0.014-0.033
+    // rad/s) is that law's; the contact law asks 0.010 rad/s here, which the detector's
+    // 3 mrad owed travel takes 0.35 s to latch (README Faults: owed at most error / time).
+    {"KneeSlowFollowing", "ramp", "RL_knee", 7, 9.0, "--params " MHT_SOURCE_DIR "/host_sim/params/paper_posture_law.json",
+     0.014, 0.033},
     {"KneeFastSetUp", "ramp", "RL_knee", 7, -6.8, "", 0.22, 0.25},
     {"WheelSlow", "corner", "FL_wheel", 2, 9.0, "", 0.35, 0.96},
     {"WheelFast", "corner", "FL_wheel", 2, 4.0, "", 2.09, 2.85},
