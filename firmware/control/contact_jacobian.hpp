@@ -96,7 +96,8 @@ ContactCentre<T> contact_centre(const ContactGeometry<T>& g, int leg, const LegT
 // (beta the hip->wheel line's angle from the thigh, atan2(pb, pa)),
 //   n = (n_r, n_t) = (-cos phi, sin phi),  t = (t_r, t_t) = (sin phi, cos phi),
 // formed from one sincos of phi summed as a binary angle (exact_angle, atan2_angle): each of
-// the four is then the exactly rounded value of one angle, and n and t stay orthonormal. Near a
+// the four is then one rounding of the sine or cosine of an angle within 0.11 LSB of phi (the
+// atan polynomial's error), and n and t stay orthonormal. Near a
 // stretched, damped leg the solve (posture_dls.hpp) multiplies them by M_p's large entry (up
 // to ~20 against ~0.04 in the weak direction): a product of rounded rotations (two levels of
 // Q16 products, as this was first written) left n_r 1.3 LSB out, which moved a leg rate by

@@ -22,8 +22,8 @@ SinCos<Q16> sincos(BinAngle a);
 // Radians in [-pi, pi]; atan2(0, 0) = 0.
 Q16 atan2(Q16 y, Q16 x);
 // The same angle as a binary angle, from the Q30 result before its rounding to Q16 (error
-// ~2e-9 rad, 1e-4 LSB): for an angle that is added to others and then fed to sincos, where the
-// Q16 grid would cost half an LSB (posture: contact_jacobian.hpp).
+// <= 1.7e-6 rad, 0.11 LSB: the polynomial's alone): for an angle that is added to others and
+// then fed to sincos, where the Q16 grid would add half an LSB (posture: contact_jacobian.hpp).
 BinAngle atan2_angle(Q16 y, Q16 x);
 // A Q16 angle as the type angles add in at full precision (BinAngle; float_math.hpp: the float
 // itself), so generic laws can sum angles before one sincos.

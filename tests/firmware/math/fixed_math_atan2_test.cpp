@@ -10,7 +10,9 @@
 // The reference is std::atan2 on the raw integers (the common 2^-16 scale cancels).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <random>
 
@@ -125,4 +127,27 @@ TEST(Atan2Accuracy, AxesAndDiagonalsAreExactlyRounded) {
         EXPECT_EQ(mht::atan2(n, n).raw(), -rounded(0.75 * pi)) << v;
         EXPECT_EQ(mht::atan2(n, p).raw(), -rounded(0.25 * pi)) << v;
     }
+}
+
+// atan2_angle: the same angle before the Q16 rounding, as a binary angle. Its requirement
+// (fixed_math.hpp): the atan polynomial's own error, 1.66e-6 rad (0.11 LSB), plus the Q30
+// arithmetic's truncations (ratio, six Horner steps, the fold: under ten of 2^-30 rad, 1e-8) and
+// the binary angle's 1.5e-9 rad, over uniform random pairs and the edge values, instead of the Q16
+// result's 0.5 LSB more (a sum of such angles fed to sincos then rounds once).
+TEST(Atan2Angle, WithinThePolynomialsErrorOfTheExactAngle) {
+    std::mt19937 rng(41);
+    std::uniform_int_distribution<int32_t> any(INT32_MIN, INT32_MAX);
+    double worst = 0.0;
+    auto check = [&](int32_t y, int32_t x) {
+        if (y == 0 && x == 0) return;
+        const double got = mht::atan2_angle(Q16::from_raw(y), Q16::from_raw(x)).to_radians_double();
+        double err = std::abs(got - std::atan2(static_cast<double>(y), static_cast<double>(x)));
+        err = std::min(err, std::abs(err - 2.0 * M_PI));  // -pi and pi are one binary angle
+        worst = std::max(worst, err);
+    };
+    for (int32_t y : kEdges)
+        for (int32_t x : kEdges) check(y, x);
+    for (int i = 0; i < 1000000; ++i) check(any(rng), any(rng));
+    std::printf("atan2_angle: worst %.3g rad (%.4f LSB)\n", worst, worst * kRawPerUnit);
+    EXPECT_LT(worst, 1.66e-6 + 1e-8 + 1.5e-9);
 }

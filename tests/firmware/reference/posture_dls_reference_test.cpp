@@ -11,8 +11,8 @@
 // its M_p is ~500 times stiffer across the leg than along it, so the contact's direction in the
 // leg's polar frame is multiplied by the large entry. contact_rows() first formed that direction
 // as two levels of Q16 products of rounded sines (n_r 1.3 LSB out in case 56017 here, a leg rate
-// 2.1x outside the bound); it now takes it from one sincos of the summed binary angle, exactly
-// rounded, and every case here is inside the bound (worst 0.46). The remaining error is the
+// 2.1x outside the bound); it now takes it from one sincos of the summed binary angle (one
+// rounding of an angle within 0.11 LSB), and every case here is inside the bound (worst 0.46). The remaining error is the
 // Schur solve's products of small numbers (k^2 of a damped leg, 1 LSB of 0.0025): over 10^6
 // cases of another seed (16) one component of one case comes out at 1.21x the bound (two damped
 // legs, a third just above the damping threshold amplifying the twist's 2.6 LSB error).
