@@ -367,7 +367,7 @@ inline constexpr ParamField<T> kParamFields[] = {
     {param_id::follow_time, "follow.time", [](Params<T>& p) -> T& { return p.follow.time; },
      num<T>(0.15), num<T>(0.02), num<T>(10.0), "s"},
     {param_id::posture_law, "posture.law", [](Params<T>& p) -> T& { return p.posture.law; },
-     num<T>(1.0), num<T>(0.0), num<T>(1.0), "1"},
+     num<T>(0.0), num<T>(0.0), num<T>(1.0), "1"},
 };
 // NOLINTEND(readability-function-size)
 

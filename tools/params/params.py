@@ -53,7 +53,7 @@ GROUPS = [
         (22, "posture.singular_threshold", "posture.damping.singular_threshold", "0.2", "0.01", "0.9", "1", "|sin q_knee| below which damped least squares starts"),
         (23, "posture.damping_max", "posture.damping.damping_max", "0.1", "0.0", "1.0", "1", "damping at a fully stretched leg, in units of L1"),
         # 0 reproduces the paper's robot (its posture law); the twin's calibration runs select it.
-        (114, "posture.law", "posture.law", "1", "0", "1", "1", "0: the paper's per-leg small-angle law; 1: the stacked contact law after Hylos (>= 0.5 selects it)"),
+        (114, "posture.law", "posture.law", "0", "0", "1", "1", "0: the paper's per-leg small-angle law; 1: the stacked contact law after Hylos (>= 0.5 selects it)"),
     ]),
     ("limits", "joint range limits of the posture law", [
         (24, "limits.hip_min", "posture.limits.hip_min", "deg(-100)", "-pi", "pi", "rad", "lowest hip angle"),
