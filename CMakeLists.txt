@@ -26,6 +26,8 @@ target_compile_options(mht_embedded_flags INTERFACE
 # from them (ctest k64f_stack_budget).
 if(MHT_TARGET)
     target_compile_options(mht_embedded_flags INTERFACE -fstack-usage -fcallgraph-info=su)
+    # The contact posture law does not fit the K64F's flash (firmware/control/posture_law_choice.hpp).
+    target_compile_definitions(mht_embedded_flags INTERFACE MHT_CONTACT_POSTURE_LAW=0)
 endif()
 
 add_subdirectory(firmware)

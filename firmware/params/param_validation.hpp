@@ -7,7 +7,8 @@
 //   setpoint.height_min < setpoint.height_max, setpoint.separation_min <= separation_max,
 //   the default setpoint inside the setpoint limits,
 //   setpoint.height_max - geom.wheel_radius < geom.thigh + geom.shank (reachable), and
-//   setpoint.height_min > geom.wheel_radius (the hips above the wheel centres).
+//   setpoint.height_min > geom.wheel_radius (the hips above the wheel centres), and
+//   posture.law < 0.5 in a build without the contact posture law (posture_law_choice.hpp).
 // The status names the first offending field (its id): for a pair that disagrees, the second
 // field of the pair. The range rules are the table's; these cross-field rules are the only
 // hand-written ones.
@@ -15,6 +16,7 @@
 
 #include <cstdint>
 
+#include "firmware/control/posture_law_choice.hpp"
 #include "firmware/math/scalar.hpp"
 #include "firmware/params/param_fields.hpp"
 #include "firmware/params/params.hpp"
@@ -61,6 +63,7 @@ ParamStatus check_consistency(const Params<T>& p) {
         return inconsistent(param_id::setpoint_height_max);
     }
     if (!(sl.height_min > g.wheel_radius)) return inconsistent(param_id::setpoint_height_min);
+    if (!kHasContactPostureLaw && !(p.posture.law < num<T>(0.5))) return inconsistent(param_id::posture_law);
     return ParamStatus{};
 }
 

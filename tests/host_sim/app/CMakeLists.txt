@@ -16,19 +16,20 @@ foreach(src ${sources})
         MHT_SCENARIO_OUT="${CMAKE_CURRENT_BINARY_DIR}/out"
         MHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_dependencies(${name} mht_sim mht_plant mht_fw_host mht_ctl mht_tracker mht_synth_camera)
-    # The false-alarm sweep runs 200 mht_sim runs, two at a time (~2 min on two free cores).
+    # The false-alarm sweep runs 360 mht_sim runs, two at a time (~3-4 min on two free cores).
     set(timeout 300)
-    set(labels scenario)
+    set(label scenario)
     if(name STREQUAL "following_error_sweep_test")
         set(timeout 900)
     endif()
-    # "long": minutes of closed-loop runs each (the sweep, the multi-robot runs). tools/test runs
-    # them in the host build only; under the sanitizers they would double CI's time while the
-    # code they drive is the code the shorter scenario tests already run there.
+    # "long" instead of "scenario": minutes of closed-loop runs each (the sweep, the multi-robot
+    # runs). tools/test runs them in the host build only; under the sanitizers they would double
+    # CI's time while the code they drive is what the "scenario" tests already run there. One
+    # label: gtest_discover_tests spreads a list over the property arguments.
     if(name STREQUAL "following_error_sweep_test" OR name STREQUAL "formation_test")
-        list(APPEND labels long)
+        set(label long)
     endif()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}" TIMEOUT ${timeout})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label} TIMEOUT ${timeout})
 endforeach()
 # The sweep takes the scenario and calibration lists from the simulator library, so a new
 # built-in scenario joins it by itself.
