@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include "host_sim/vision/input_error.hpp"
 
@@ -21,9 +22,43 @@ can::LeaderMeasurementMsg leader_measurement_message(const TrackerMeasurement& m
     return msg;
 }
 
-void CanMeasurementSink::publish(const TrackerMeasurement& m) {
+CanMeasurementSink::CanMeasurementSink(CanFrameOutput& output, CanFrameInput& input,
+                                       const security::SipHashKey& robot_key, std::function<void()> on_synced)
+    : output_(output), input_(&input), on_synced_(std::move(on_synced)) {
+    signer_.set_robot_key(robot_key);
+}
+
+void CanMeasurementSink::drain_input() {
     can::CanFrame frame;
-    if (transmitter_.encode(leader_measurement_message(m), frame)) output_.send(frame, m.t);
+    while (input_->poll(frame)) {
+        if (frame.id == can::can_id::FirmwareAuthSession) {
+            // The receiver's own timeouts are not used: only the decoded epoch is.
+            can::FirmwareAuthSessionMsg session;
+            if (receiver_.decode(frame, 0).read(session)) signer_.on_epoch_hint(session.epoch);
+        }
+        signer_.on_frame(frame);  // FreshnessSync, JointVoltageCmd_FL; others ignored
+    }
+}
+
+void CanMeasurementSink::publish(const TrackerMeasurement& m) {
+    if (input_ != nullptr) {
+        drain_input();
+        if (!signer_.ready()) {
+            ++unsent_unsynced_;  // before encode(): the alive counter skips no value
+            return;
+        }
+        if (!announced_) {
+            announced_ = true;
+            if (on_synced_) on_synced_();
+        }
+    }
+    can::CanFrame frame;
+    if (!transmitter_.encode(leader_measurement_message(m), frame)) return;
+    if (input_ != nullptr && !signer_.sign(frame)) {
+        ++unsent_unsynced_;
+        return;
+    }
+    output_.send(frame, m.t);
 }
 
 CandumpLogOutput::CandumpLogOutput(const std::string& path, const std::string& interface_name) {
@@ -44,6 +79,8 @@ SocketCanOutput::SocketCanOutput(const std::string& interface_name) {
         throw InputError("cannot open CAN interface '" + interface_name + "': " + e.what());
     }
 }
+
+bool SocketCanOutput::poll(can::CanFrame& frame) { return bus_->receive(frame, 0); }
 
 void SocketCanOutput::send(const can::CanFrame& frame, double) {
     // A full transmit queue drops this measurement; the next frame carries a newer one and the

@@ -27,6 +27,7 @@ struct TrackOptions {
     std::string csv = "-";
     std::string can_interface;  // SocketCAN interface for LeaderMeasurement frames
     std::string can_log;        // candump -L log of the same frames
+    std::string key_file;       // robot key (mht_ctl's --key format): sign the --can frames
     double ball_radius_m = 0;
     double fps = 0;        // 0: 30 for images, the file's rate for a video
     int max_frames = 0;    // 0: all (a camera runs until its stream ends)

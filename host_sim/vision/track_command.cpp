@@ -7,6 +7,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "host_sim/can/command_key.hpp"
 #include "host_sim/vision/can_measurement_sink.hpp"
 #include "host_sim/vision/cli_commands.hpp"
 #include "host_sim/vision/csv_table.hpp"
@@ -63,6 +64,17 @@ std::map<int, CameraPointing> read_pan_log(const std::string& path) {
 
 int run_track(const TrackOptions& o, std::ostream& out, std::ostream& err) {
     if (!(o.ball_radius_m > 0)) throw InputError("--ball-radius must be a positive number of metres");
+    if (!o.key_file.empty() && o.can_interface.empty())
+        throw InputError("--key needs --can IFACE: the signer follows the firmware's FreshnessSync on the bus "
+                         "(a --can-log file has no bus to sync from)");
+    security::SipHashKey robot_key{};
+    if (!o.key_file.empty()) {
+        try {
+            robot_key = hostcan::read_key_file(o.key_file);
+        } catch (const hostcan::KeyFileError& e) {
+            throw InputError(std::string("--key ") + e.what());
+        }
+    }
     if (o.threads > 0) cv::setNumThreads(o.threads);
     LeaderPipelineConfig config;
     config.tracker = tracker_config_from(o.colour);
@@ -73,14 +85,32 @@ int run_track(const TrackOptions& o, std::ostream& out, std::ostream& err) {
     auto source = open_frame_source(o.images, o.video, o.camera, o.fps, o.max_frames);
 
     // Outputs: the CSV always; CAN frames on an interface and/or into a candump log.
+    // With --key the interface's sink signs (it reads the same socket); the log stays unsigned.
     std::vector<std::unique_ptr<CanFrameOutput>> can_outputs;
-    if (!o.can_interface.empty()) can_outputs.push_back(std::make_unique<SocketCanOutput>(o.can_interface));
+    SocketCanOutput* socket = nullptr;
+    if (!o.can_interface.empty()) {
+        auto port = std::make_unique<SocketCanOutput>(o.can_interface);
+        socket = port.get();
+        can_outputs.push_back(std::move(port));
+    }
     if (!o.can_log.empty()) {
         can_outputs.push_back(std::make_unique<CandumpLogOutput>(o.can_log, o.can_interface.empty() ? "vcan0" : o.can_interface));
     }
     std::vector<std::unique_ptr<MeasurementSink>> sinks;
     sinks.push_back(o.csv == "-" ? std::make_unique<CsvMeasurementSink>(out) : std::make_unique<CsvMeasurementSink>(o.csv));
-    for (auto& output : can_outputs) sinks.push_back(std::make_unique<CanMeasurementSink>(*output));
+    CanMeasurementSink* signed_sink = nullptr;
+    for (auto& output : can_outputs) {
+        if (output.get() == socket && !o.key_file.empty()) {
+            auto sink = std::make_unique<CanMeasurementSink>(*socket, *socket, robot_key, [&err, &o] {
+                err << "mht_tracker: synced to the firmware on " << o.can_interface
+                    << ": LeaderMeasurement frames are now signed\n";
+            });
+            signed_sink = sink.get();
+            sinks.push_back(std::move(sink));
+        } else {
+            sinks.push_back(std::make_unique<CanMeasurementSink>(*output));
+        }
+    }
     LeaderPipeline pipeline(config);
     Frame frame;
     int frames = 0, measured = 0;
@@ -106,6 +136,12 @@ int run_track(const TrackOptions& o, std::ostream& out, std::ostream& err) {
         measured += result.measurement.valid();
     }
     if (!o.quiet) err << "mht_tracker: " << frames << " frames, " << measured << " with a measurement\n";
+    if (signed_sink != nullptr && signed_sink->unsent_unsynced() > 0) {
+        err << "mht_tracker: " << signed_sink->unsent_unsynced()
+            << " measurements not sent on " << o.can_interface
+            << (signed_sink->synced() ? " before the first FreshnessSync verified under --key\n"
+                                      : ": no FreshnessSync verified under --key (firmware not running, or another key)\n");
+    }
     return 0;
 }
 

@@ -50,6 +50,8 @@ int run_tracker_cli(int argc, const char* const* argv, std::ostream& out, std::o
     track_cmd->add_option("--csv", track.csv, "output CSV ('-' = standard output)");
     track_cmd->add_option("--can", track.can_interface, "send LeaderMeasurement frames on this SocketCAN interface");
     track_cmd->add_option("--can-log", track.can_log, "write the LeaderMeasurement frames as a candump -L log");
+    track_cmd->add_option("--key", track.key_file,
+                          "robot key file, 32 hex digits (mht_ctl --key): sign the --can frames (without it: unsigned)");
     add_colour_options(*track_cmd, track.colour);
 
     CalibrateOptions calibrate;

@@ -203,6 +203,19 @@ TEST(TrackerCli, MalformedInputExitsTwoWithAClearMessage) {
     auto no_can = track_args(seq.path(), seq.file("intrinsics.json"), dir.file("m.csv"));
     no_can.insert(no_can.end(), {"--can", "mhtnoif0"});
     expect_bad_input(tracker(no_can), "cannot open CAN interface 'mhtnoif0'");
+    // --key signs from the bus's FreshnessSync: it needs --can (a log has no bus), and a key
+    // file that reads (the message names it, before any interface is opened).
+    std::ofstream(dir.file("good.key")) << "000102030405060708090a0b0c0d0e0f\n";
+    auto key_no_can = track_args(seq.path(), seq.file("intrinsics.json"), dir.file("m.csv"));
+    key_no_can.insert(key_no_can.end(), {"--key", dir.file("good.key"), "--can-log", dir.file("k.log")});
+    expect_bad_input(tracker(key_no_can), "--key needs --can IFACE");
+    std::ofstream(dir.file("short.key")) << "0001020304\n";
+    auto bad_key = track_args(seq.path(), seq.file("intrinsics.json"), dir.file("m.csv"));
+    bad_key.insert(bad_key.end(), {"--can", "mhtnoif0", "--key", dir.file("short.key")});
+    expect_bad_input(tracker(bad_key), dir.file("short.key"));
+    auto missing_key = track_args(seq.path(), seq.file("intrinsics.json"), dir.file("m.csv"));
+    missing_key.insert(missing_key.end(), {"--can", "mhtnoif0", "--key", dir.file("none.key")});
+    expect_bad_input(tracker(missing_key), dir.file("none.key"));
     std::ofstream(dir.file("bad_pairs.csv")) << "range_m,radius_px\n1.0,53\n2.0,abc\n";
     const CliRun pairs = tracker({"calibrate", "--pairs", dir.file("bad_pairs.csv"), "--out", dir.file("c.json")});
     expect_bad_input(pairs, ":3: field 'radius_px' is not a number");
