@@ -1,7 +1,7 @@
 // The tracker's CAN output decodes in the firmware's own receiver as the measurement it was:
 // range to 4 mm, bearing to 0.8 mrad (the catalogue's half steps), quality rounded up to
 // sixteenths (0 stays 0), age in 8 ms steps; the candump -L log holds the same bytes; SocketCAN
-// fails cleanly without it. (The tracker does not sign: leader_auth.hpp's test covers that.)
+// fails cleanly without it. (Unsigned sink; signing: can_measurement_sink_signing_test.cpp.)
 #include <fstream>
 
 #include <gtest/gtest.h>
