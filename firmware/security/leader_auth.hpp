@@ -51,6 +51,10 @@ public:
     // unsigned) until a FreshnessSync verified.
     bool sign(can::CanFrame& frame);
     uint32_t last_freshness() const { return last_; }
+    // The firmware's newest counter verified on the bus: a sender faster than the firmware's
+    // tick holds a measurement while it has not moved (each frame would otherwise take the
+    // freshness one further ahead, out of the firmware's window after 7).
+    uint32_t firmware_counter() const { return sync_.last(); }
 
 private:
     ActuationVerifier sync_;  // the joint nodes' rules: FreshnessSync, JointVoltageCmd_FL

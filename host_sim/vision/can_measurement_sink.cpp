@@ -47,6 +47,10 @@ void CanMeasurementSink::publish(const TrackerMeasurement& m) {
             ++unsent_unsynced_;  // before encode(): the alive counter skips no value
             return;
         }
+        if (sent_signed_ && signer_.firmware_counter() == sent_at_counter_) {
+            ++unsent_same_tick_;
+            return;
+        }
         if (!announced_) {
             announced_ = true;
             if (on_synced_) on_synced_();
@@ -54,9 +58,13 @@ void CanMeasurementSink::publish(const TrackerMeasurement& m) {
     }
     can::CanFrame frame;
     if (!transmitter_.encode(leader_measurement_message(m), frame)) return;
-    if (input_ != nullptr && !signer_.sign(frame)) {
-        ++unsent_unsynced_;
-        return;
+    if (input_ != nullptr) {
+        if (!signer_.sign(frame)) {
+            ++unsent_unsynced_;
+            return;
+        }
+        sent_signed_ = true;
+        sent_at_counter_ = signer_.firmware_counter();
     }
     output_.send(frame, m.t);
 }

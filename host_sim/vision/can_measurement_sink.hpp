@@ -13,6 +13,11 @@
 // sent, only counted (unsent_unsynced()): a keyed firmware would refuse an unsigned frame and
 // count it in FirmwareFrameAuth.leader_forged, the counter that reports attacks, so sending
 // it gains nothing and blurs that counter; the E2E alive counter does not advance for it.
+// At most one measurement per firmware tick (its counter verified on the bus has moved since
+// the last frame sent; others held, counted in unsent_same_tick()): the firmware takes one a
+// tick, and more would run the freshness ahead of its window ([own - 8, own + 7]) and be
+// refused as forged (an image folder tracks far faster than the 100 Hz tick; a 30 fps camera
+// never meets this).
 // Without a key (no --key, or a candump log, which has no bus to sync from) the frames go out
 // unsigned, MAC and freshness 0: only a firmware without a key accepts them.
 // Frames go to a CanFrameOutput: a SocketCAN interface (vcan0, can0) or a candump -L log.
@@ -89,6 +94,8 @@ public:
     bool synced() const { return signer_.ready(); }
     // Measurements not sent because the signer had not yet verified a FreshnessSync.
     uint32_t unsent_unsynced() const { return unsent_unsynced_; }
+    // Measurements held because the firmware had not ticked since the last one sent.
+    uint32_t unsent_same_tick() const { return unsent_same_tick_; }
 
 private:
     void drain_input();
@@ -101,6 +108,9 @@ private:
     std::function<void()> on_synced_;
     bool announced_ = false;
     uint32_t unsent_unsynced_ = 0;
+    uint32_t unsent_same_tick_ = 0;
+    bool sent_signed_ = false;
+    uint32_t sent_at_counter_ = 0;  // the firmware counter when the last frame was signed
 };
 
 }  // namespace mht::vision

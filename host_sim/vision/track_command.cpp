@@ -142,6 +142,10 @@ int run_track(const TrackOptions& o, std::ostream& out, std::ostream& err) {
             << (signed_sink->synced() ? " before the first FreshnessSync verified under --key\n"
                                       : ": no FreshnessSync verified under --key (firmware not running, or another key)\n");
     }
+    if (signed_sink != nullptr && signed_sink->unsent_same_tick() > 0) {
+        err << "mht_tracker: " << signed_sink->unsent_same_tick()
+            << " measurements held on " << o.can_interface << ": the firmware takes one per tick\n";
+    }
     return 0;
 }
 

@@ -4,7 +4,8 @@
 // JointVoltageCmd frames, exactly as the MCU sends them). Requirements: once synced, every
 // frame the sink sends is accepted by the firmware (LeaderVerifier behind CanIo::receive) and
 // the measurement reaches the step; before any FreshnessSync nothing is sent (a keyed firmware
-// would count an unsigned frame as forged); frames signed under another key are refused.
+// would count an unsigned frame as forged); frames signed under another key are refused; a
+// tracker faster than the firmware's tick sends one measurement a tick, all accepted.
 #include <deque>
 #include <vector>
 
@@ -110,6 +111,31 @@ TEST(CanMeasurementSinkSigning, SyncedFramesAreAcceptedByTheFirmware) {
         EXPECT_EQ(f.id, can::can_id::LeaderMeasurement);
         EXPECT_NE(f.data[0] | f.data[1] | f.data[2], 0) << "a signed frame has a MAC";  // 2^-24 chance
     }
+}
+
+TEST(CanMeasurementSinkSigning, ATrackerFasterThanTheTickSendsOneAcceptedFrameATick) {
+    // An image folder tracks at hundreds of frames per second: 4 measurements per 10 ms tick.
+    // Signing each would run the freshness 3 a tick ahead of the firmware's counter and out
+    // of its window ([own - 8, own + 7]) within 3 ticks.
+    Firmware fw(hostcan::kDevelopmentKey, kEpoch);
+    FakeBus bus;
+    CanMeasurementSink sink(bus, bus, hostcan::kDevelopmentKey);
+    for (const can::CanFrame& f : fw.session()) bus.incoming.push_back(f);
+    uint32_t now = 0;
+    int ticks_with_a_frame = 0;
+    for (int t = 0; t < 100; ++t) {
+        for (const can::CanFrame& f : fw.tick(now += kPeriodUs)) bus.incoming.push_back(f);
+        const std::size_t before = bus.sent.size();
+        for (int k = 0; k < 4; ++k) sink.publish(measurement(4 * t + k));
+        ASSERT_LE(bus.sent.size() - before, 1u) << "tick " << t;
+        ticks_with_a_frame += bus.sent.size() > before;
+        for (std::size_t i = before; i < bus.sent.size(); ++i) fw.io.receive(bus.sent[i], now + 2000);
+    }
+    EXPECT_GE(ticks_with_a_frame, 90) << "one a tick once synced (at most 10 ticks to the first sync)";
+    EXPECT_EQ(fw.io.leader_auth_counts().accepted, bus.sent.size());
+    EXPECT_EQ(fw.io.leader_auth_counts().forged, 0u);
+    EXPECT_EQ(fw.io.leader_auth_counts().replayed, 0u);
+    EXPECT_EQ(sink.unsent_same_tick(), 3u * bus.sent.size());
 }
 
 TEST(CanMeasurementSinkSigning, NothingIsSentBeforeAFreshnessSync) {
