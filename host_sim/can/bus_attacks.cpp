@@ -85,25 +85,26 @@ std::optional<double> read_kp(OperatorConsole& c) {
 
 bool near(std::optional<double> v, double want) { return v && std::fabs(*v - want) < 1e-3; }
 
-std::optional<can::FirmwareAuthErrorsMsg> auth_errors(OperatorConsole& c) {
-    std::optional<can::FirmwareAuthErrorsMsg> a;
+// The firmware's newest report of kind M: every report for at least 250 ms (2.5 periods), the
+// last one kept. The console's socket may still hold reports from before an attack's flood;
+// the first one read would be stale.
+template <class M>
+std::optional<M> latest_report(OperatorConsole& c) {
+    std::optional<M> got;
+    const auto start = std::chrono::steady_clock::now();
     c.pump(kReplyMs, [&](const can::RxResult& r) {
-        can::FirmwareAuthErrorsMsg m;
-        if (r.read(m)) a = m;
-        return a.has_value();
+        M m;
+        if (r.read(m)) got = m;
+        return got.has_value() && std::chrono::steady_clock::now() - start >= std::chrono::milliseconds(250);
     });
-    return a;
+    return got;
 }
 
-std::optional<can::FirmwareRxErrorsMsg> rx_errors(OperatorConsole& c) {
-    std::optional<can::FirmwareRxErrorsMsg> e;
-    c.pump(kReplyMs, [&](const can::RxResult& r) {
-        can::FirmwareRxErrorsMsg m;
-        if (r.read(m)) e = m;
-        return e.has_value();
-    });
-    return e;
+std::optional<can::FirmwareAuthErrorsMsg> auth_errors(OperatorConsole& c) {
+    return latest_report<can::FirmwareAuthErrorsMsg>(c);
 }
+
+std::optional<can::FirmwareRxErrorsMsg> rx_errors(OperatorConsole& c) { return latest_report<can::FirmwareRxErrorsMsg>(c); }
 
 // Item 6: an injected frame under the command's ID between command and tag; the pair replayed
 // after the console moved on; a tag held back past the hold time.
@@ -338,11 +339,12 @@ AttackOutcome estop_block(AttackContext& ctx) {
     }
     std::this_thread::sleep_for(200ms);
     const std::optional<can::FirmwareRxErrorsMsg> after = rx_errors(c);
+    // ESTOP latches: a status saying so within the reply time (older statuses may be queued).
     std::optional<Mode> mode;
     c.pump(kReplyMs, [&](const can::RxResult& r) {
         can::FirmwareStatusMsg s;
         if (r.read(s)) mode = s.mode;
-        return mode.has_value();
+        return mode == Mode::Estop;
     });
     if (!before || !after) return failed(o, "no FirmwareRxErrors");
     const int refused = (after->skipped_counter - before->skipped_counter) +
