@@ -28,7 +28,9 @@ size_t length_of(const char* s) {
     return n;
 }
 
-char command_buffer[256];
+// tools/pil-bench passes four absolute paths: 291 characters from /work/<tree>, which a
+// 256-byte buffer cut short (the bench then saw an odd argument count and printed its usage).
+char command_buffer[1024];
 
 }  // namespace
 
