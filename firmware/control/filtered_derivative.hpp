@@ -109,6 +109,7 @@ public:
             // Inside the limit iff the high word is in [-2^13, 2^13): one compare on the
             // common path; the exact clamp otherwise.
             const auto hi = static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(quotient) >> 32));
+            // cppcheck-suppress knownConditionTrueFalse ; cppcheck 2.10 keeps quotient's initial 0 here
             if (static_cast<uint32_t>(hi) + 8192u >= 16384u) {
                 quotient = quotient > kLimit ? kLimit : (quotient < -kLimit ? -kLimit : quotient);
             }

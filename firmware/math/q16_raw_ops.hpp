@@ -93,7 +93,7 @@ constexpr int32_t round_q32(int64_t v) {
     const uint64_t u = static_cast<uint64_t>(v) + (uint64_t{1} << 15);
     const auto r = static_cast<int32_t>(static_cast<uint32_t>(u >> 16));
     const auto hi = static_cast<int32_t>(static_cast<uint32_t>(u >> 32));
-    if ((hi >> 15) == (r >> 31)) return r;
+    if ((hi >> 15) == (r < 0 ? -1 : 0)) return r;  // GCC: one ASR #31, as r >> 31 was
     return v < 0 ? INT32_MIN : INT32_MAX;  // v's sign: u wraps for v within 2^15 of INT64_MAX
 }
 
@@ -109,7 +109,7 @@ constexpr int64_t mul_by_fraction(int32_t a, int64_t b) {
 #if MHT_Q16_ARM_DSP
 // Both operands known to the optimiser (a negated constant limit, say): the portable form,
 // which it folds to a constant; the asm would be executed every time.
-__attribute__((always_inline)) inline bool folds(int32_t a, int32_t b) { return __builtin_constant_p(a) && __builtin_constant_p(b); }
+__attribute__((always_inline)) inline bool folds(int32_t a, int32_t b) { return __builtin_constant_p(a) != 0 && __builtin_constant_p(b) != 0; }
 #endif
 
 constexpr int32_t add(int32_t a, int32_t b) {

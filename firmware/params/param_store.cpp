@@ -19,9 +19,9 @@ RecordLogLayout param_log(const ParamStoreLayout& l) {
 // A committed, CRC-correct record the scan found; decoded only afterwards, newest first, so
 // the boot decodes one record in the usual case and no Params copy lives in the scan.
 struct Candidate {
-    int sector;
-    uint32_t slot;
-    uint32_t sequence;
+    int sector = 0;
+    uint32_t slot = 0;
+    uint32_t sequence = 0;
 };
 
 struct Survey {
@@ -114,10 +114,10 @@ ParamSaveReport save_params(const FlashDevice& flash, const ParamStoreLayout& la
     const RecordLogLayout log = param_log(layout);
     ParamLoadReport found;
     Survey s;
-    // One buffer: the records read back while looking for the set in force, then the new one.
-    static_assert(kParamPayloadBytes <= kParamReadBytes);
-    uint8_t buffer[kParamReadBytes];
     {
+        // One buffer: the records read back while looking for the set in force, then the new one.
+        static_assert(kParamPayloadBytes <= kParamReadBytes);
+        uint8_t buffer[kParamReadBytes];
         Params<Q16> scratch = default_params<Q16>();
         const RecordLogScan scan = find_in_force(flash, log, buffer, scratch, s, found);
         if (found.read_error) {

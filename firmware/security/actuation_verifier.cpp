@@ -24,7 +24,7 @@ FrameVerdict ActuationVerifier::on_sync(const can::CanFrame& f) {
     if (f.dlc != 8) return sync_counts_.count(FrameVerdict::Forged);
     const uint32_t wire_epoch = f.data[3];
     const uint32_t counter = get_u32(&f.data[4]);
-    uint32_t epoch;
+    uint32_t epoch = 0;
     if (synced_) {
         epoch = epoch_ + ((wire_epoch - epoch_) & freshness_mask(kSyncEpochBits));  // at or above
     } else if (has_hint_) {
