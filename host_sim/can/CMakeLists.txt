@@ -26,7 +26,7 @@ add_executable(mht_ctl mht_ctl_main.cpp ctl_param_commands.cpp operator_console.
 target_link_libraries(mht_ctl PRIVATE mht_can_host mht_sim_core mht_firmware mht_cli mht_host_warnings)
 
 # mht_bus_attacker: the CAN attacks of issue 18 against a running firmware (hil_bus_attacks).
-add_executable(mht_bus_attacker mht_bus_attacker_main.cpp bus_attacks.cpp operator_console.cpp)
+add_executable(mht_bus_attacker mht_bus_attacker_main.cpp bus_attacks.cpp frame_auth_attacks.cpp operator_console.cpp)
 target_link_libraries(mht_bus_attacker PRIVATE mht_can_host mht_firmware mht_cli mht_host_warnings)
 
 # HIL tests: each boots the vcan VM (tools/vcan-vm) and runs tests/host_sim/can/*.sh inside it. Once,
